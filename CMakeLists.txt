@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.20)
+project(kin VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Kinematics of particle trajectories from sheared granular flows")
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(cmake/KinWarnings.cmake)
+
+option(KIN_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(KIN_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(KIN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(ZLIB REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(fmt REQUIRED)
+
+add_subdirectory(libkin)
+add_subdirectory(formats)
+
+if(PROJECT_IS_TOP_LEVEL)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(tools)
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(tests)
+  endif()
+  if(KIN_FUZZ)
+    add_subdirectory(fuzz)
+  endif()
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+# The package config: find_package(kin) gives kin::kin and kin::formats.
+include(CMakePackageConfigHelpers)
+install(EXPORT kinTargets NAMESPACE kin:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kin)
+configure_package_config_file(cmake/kinConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/kinConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kin)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/kinConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kinConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/kinConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kin)

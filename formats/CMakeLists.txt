@@ -1,0 +1,33 @@
+add_library(formats
+  src/box_codec.cpp
+  src/byte_sink.cpp
+  src/byte_source.cpp
+  src/extxyz_header.cpp
+  src/extxyz_reader.cpp
+  src/extxyz_writer.cpp
+  src/h5md_reader.cpp
+  src/h5md_writer.cpp
+  src/hdf5_util.cpp
+  src/lammps_dump_columns.cpp
+  src/lammps_dump_reader.cpp
+  src/lammps_dump_writer.cpp
+  src/line_reader.cpp
+  src/open.cpp
+  src/row_parser.cpp
+  src/text_cells.cpp
+  src/vector_names.cpp
+)
+add_library(kin::formats ALIAS formats)
+target_compile_features(formats PUBLIC cxx_std_20)
+target_include_directories(formats PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(formats PUBLIC kin::kin PRIVATE ZLIB::ZLIB hdf5::hdf5)
+target_compile_definitions(formats PRIVATE KIN_VERSION="${PROJECT_VERSION}")
+set_target_properties(formats PROPERTIES EXPORT_NAME formats OUTPUT_NAME kin_formats POSITION_INDEPENDENT_CODE ON)
+kin_set_warnings(formats)
+
+install(TARGETS formats EXPORT kinTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,60 @@
+#pragma once
+// One interface for every trajectory format: open_reader() sniffs the format from content
+// (gzip magic, HDF5 signature, LAMMPS "ITEM:", extxyz count line) and accepts "-" for stdin;
+// open_writer() writes a file whole or not at all.
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "kin/frame.hpp"
+
+namespace kin::formats {
+
+enum class Format { LammpsDump, ExtXyz, H5md };
+
+std::string_view to_string(Format format);  // "lammps", "extxyz", "h5md"
+// Accepts the names above and common aliases (dump, lammpstrj, xyz, h5, hdf5).
+std::optional<Format> parse_format(std::string_view name);
+// The format a file name implies by its extension (".gz" looked through), if any.
+std::optional<Format> format_from_extension(std::string_view path);
+
+class Reader {
+ public:
+  virtual ~Reader() = default;
+  // Reads the next frame into `frame` (its previous content is replaced). Returns false only at
+  // a clean end of input, at a frame boundary; a truncated or malformed frame throws
+  // kin::Error naming the file and line.
+  virtual bool next(Frame& frame) = 0;
+  // Passes over the next frame without parsing its numbers; same contract as next().
+  virtual bool skip() = 0;
+  virtual Format format() const = 0;
+  // Whether the input was gzip-compressed.
+  virtual bool compressed() const { return false; }
+  const std::string& name() const { return name_; }
+
+ protected:
+  explicit Reader(std::string name) : name_(std::move(name)) {}
+
+ private:
+  std::string name_;
+};
+
+class Writer {
+ public:
+  virtual ~Writer() = default;  // without close(), a file being written is removed
+  virtual void write(const Frame& frame) = 0;
+  // Flushes and commits: the file appears under its name only now. Throws on any I/O error
+  // (a full disk is a failure, not a shorter file).
+  virtual void close() = 0;
+};
+
+// path "-" reads stdin (not for H5MD, which needs a seekable file).
+std::unique_ptr<Reader> open_reader(const std::string& path);
+// Reads from bytes held in memory; `name` is used in messages. H5MD works too.
+std::unique_ptr<Reader> open_reader_from_memory(std::string bytes, std::string name);
+// path "-" writes stdout (not for H5MD). A path ending in ".gz" is gzip-compressed (text
+// formats).
+std::unique_ptr<Writer> open_writer(const std::string& path, Format format);
+
+}  // namespace kin::formats

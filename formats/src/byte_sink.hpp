@@ -1,0 +1,88 @@
+#pragma once
+// Output: a buffered sink over a file descriptor or stdout, optionally gzip-compressed, and
+// the atomic file that makes a written file appear whole or not at all.
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <zlib.h>
+
+namespace kin::formats {
+
+class ByteSink {
+ public:
+  virtual ~ByteSink() = default;
+  virtual void write(std::string_view bytes) = 0;
+  // Flushes everything; throws kin::Error on failure. Called once.
+  virtual void finish() = 0;
+};
+
+// A file written under a temporary name in the same folder and renamed into place by
+// commit(); destroyed uncommitted, it is removed. For "-", stdout is written directly.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  const std::string& temp_path() const { return temp_; }
+  const std::string& path() const { return path_; }
+  void commit();
+
+ private:
+  std::string path_;
+  std::string temp_;
+  bool committed_ = false;
+};
+
+class FdSink : public ByteSink {
+ public:
+  // Writes to the file at path ("-": stdout).
+  explicit FdSink(const std::string& path, std::string name);
+  ~FdSink() override;
+  FdSink(const FdSink&) = delete;
+  FdSink& operator=(const FdSink&) = delete;
+  void write(std::string_view bytes) override;
+  void finish() override;
+
+ private:
+  void flush();
+  int fd_ = -1;
+  bool owned_ = false;
+  std::string name_;
+  std::string buf_;
+};
+
+class GzipSink : public ByteSink {
+ public:
+  GzipSink(std::unique_ptr<ByteSink> inner, std::string name);
+  ~GzipSink() override;
+  GzipSink(const GzipSink&) = delete;
+  GzipSink& operator=(const GzipSink&) = delete;
+  void write(std::string_view bytes) override;
+  void finish() override;
+
+ private:
+  void pump(int flush);
+  std::unique_ptr<ByteSink> inner_;
+  std::string name_;
+  z_stream z_{};
+  std::vector<char> out_;
+};
+
+// A text output (stdout or an atomic file, gzip'ed for ".gz") for the text writers.
+class TextOutput {
+ public:
+  explicit TextOutput(const std::string& path);
+  void write(std::string_view bytes) { sink_->write(bytes); }
+  void close();
+
+ private:
+  std::unique_ptr<AtomicFile> file_;  // null for stdout
+  std::unique_ptr<ByteSink> sink_;
+};
+
+bool ends_with(std::string_view s, std::string_view suffix);
+
+}  // namespace kin::formats

@@ -1,0 +1,194 @@
+// Extended XYZ, the ASE/OVITO convention: a count line, a comment line of key=value pairs
+// (Lattice, Properties, pbc, Origin, Time, Timestep, dimension, shear_rate, the rest kept as
+// metadata), then one row per particle.
+#include <algorithm>
+#include <cctype>
+
+#include "backends.hpp"
+#include "box_codec.hpp"
+#include "extxyz_header.hpp"
+#include "kin/error.hpp"
+#include "kin/number_format.hpp"
+#include "row_parser.hpp"
+#include "vector_names.hpp"
+
+namespace kin::formats {
+
+namespace {
+
+bool iequals(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+class ExtXyzReader : public Reader {
+ public:
+  ExtXyzReader(std::unique_ptr<LineReader> in, bool gz) : Reader(in->name()), in_(std::move(in)), gz_(gz) {}
+
+  Format format() const override { return Format::ExtXyz; }
+  bool compressed() const override { return gz_; }
+
+  bool next(Frame& frame) override {
+    std::int64_t n = 0;
+    if (!read_count(n)) return false;
+    frame.clear();
+    frame.resize(static_cast<std::size_t>(n));
+    const std::string comment(in_->expect("the comment line of an extended XYZ frame"));
+    std::vector<Property> props;
+    bool has_lattice = false;
+    read_comment(comment, frame, props, has_lattice);
+
+    RowParser rows(slots_for(props), frame, "particle line");
+    const std::string what = "a particle line (" + std::to_string(n) + " in the frame)";
+    for (std::int64_t i = 0; i < n; ++i) rows.parse(*in_, in_->expect(what), static_cast<std::size_t>(i));
+
+    if (!has_lattice) bounding_box(frame);
+    if (frame.dim == 2) {
+      frame.remove("z");
+      frame.remove("vz");
+      normalise_2d(frame.box);
+    }
+    return true;
+  }
+
+  bool skip() override {
+    std::int64_t n = 0;
+    if (!read_count(n)) return false;
+    in_->skip_lines(n + 1, "the rest of an extended XYZ frame");
+    return true;
+  }
+
+ private:
+  bool read_count(std::int64_t& n) {
+    std::string_view line;
+    do {
+      if (!in_->next(line)) return false;
+    } while (trim(line).empty());
+    const auto v = parse_int(trim(line));
+    if (!v || *v < 0) {
+      in_->fail("expected the particle count of an extended XYZ frame, found '" +
+                std::string(trim(line).substr(0, 40)) + "'");
+    }
+    n = *v;
+    return true;
+  }
+
+  std::vector<double> numbers(const std::string& key, const std::string& value, std::size_t want) {
+    std::vector<double> out;
+    for (const auto tok : split_fields(value)) {
+      const auto v = parse_double(tok);
+      if (!v) in_->fail(key + ": '" + std::string(tok) + "' is not a number");
+      out.push_back(*v);
+    }
+    if (out.size() != want) {
+      in_->fail(key + " has " + std::to_string(out.size()) + " numbers, expected " + std::to_string(want));
+    }
+    return out;
+  }
+
+  void read_comment(const std::string& comment, Frame& frame, std::vector<Property>& props, bool& has_lattice) {
+    std::string error;
+    const auto kv = parse_key_values(comment, &error);
+    if (!kv) in_->fail(error);
+    std::optional<std::vector<double>> lattice, origin;
+    std::optional<std::string> pbc;
+    for (const auto& [key, value] : *kv) {
+      if (iequals(key, "Lattice")) {
+        lattice = numbers(key, value, 9);
+      } else if (iequals(key, "Origin")) {
+        origin = numbers(key, value, 3);
+      } else if (iequals(key, "Properties")) {
+        auto p = parse_properties(value, &error);
+        if (!p) in_->fail(error);
+        props = std::move(*p);
+      } else if (iequals(key, "pbc")) {
+        pbc = value;
+      } else if (iequals(key, "Time")) {
+        frame.time = numbers(key, value, 1)[0];
+      } else if (iequals(key, "Timestep")) {
+        const auto v = parse_int(value);
+        if (!v) in_->fail("Timestep: '" + value + "' is not an integer");
+        frame.step = *v;
+      } else if (key == "dimension") {
+        if (value != "2" && value != "3") in_->fail("dimension must be 2 or 3, found '" + value + "'");
+        frame.dim = value == "2" ? 2 : 3;
+      } else if (key == "shear_rate") {
+        frame.box.shear_rate = numbers(key, value, 1)[0];
+      } else {
+        frame.meta.set(key, value);
+      }
+    }
+    if (props.empty()) props = {{"species", 'S', 1}, {"pos", 'R', 3}};
+    Box& b = frame.box;
+    if (lattice) {
+      const auto& L = *lattice;
+      // Rows a, b, c. kin's box (like LAMMPS's) has a along x and b in the xy plane.
+      if (L[1] != 0.0 || L[2] != 0.0 || L[5] != 0.0) {
+        in_->fail("Lattice is not in LAMMPS orientation (first vector along x, second in the xy "
+                  "plane); rotate the cell first");
+      }
+      if (origin) b.lo = {(*origin)[0], (*origin)[1], (*origin)[2]};
+      b.lengths = {L[0], L[4], L[8]};
+      b.xy = L[3];
+      b.xz = L[6];
+      b.yz = L[7];
+      for (int a = 0; a < 3; ++a) {
+        if (!(b.lengths[a] > 0.0)) in_->fail("Lattice has a zero or negative edge");
+      }
+      has_lattice = true;
+    }
+    b.periodic = {has_lattice, has_lattice, has_lattice};
+    if (pbc) {
+      const auto flags = split_fields(*pbc);
+      if (flags.size() != 3) in_->fail("pbc must hold three flags, like \"T T T\"");
+      for (int a = 0; a < 3; ++a) {
+        const auto f = flags[a];
+        if (f != "T" && f != "F" && f != "True" && f != "False") in_->fail("pbc flag '" + std::string(f) + "' is not T or F");
+        b.periodic[a] = f[0] == 'T';
+      }
+    }
+  }
+
+  std::vector<Slot> slots_for(const std::vector<Property>& props) const {
+    std::vector<Slot> slots;
+    for (const auto& p : props) {
+      const auto names = column_names(p.name, p.count);
+      for (const auto& column : names) {
+        SlotKind kind = SlotKind::Real;
+        if (p.type == 'I') kind = SlotKind::Integer;
+        if (p.type == 'S') kind = SlotKind::Text;
+        if (p.type == 'L') kind = SlotKind::Logical;
+        for (const Slot& s : slots) {
+          if (s.column == column) in_->fail("column '" + column + "' appears twice in Properties");
+        }
+        slots.push_back({p.count == 1 ? p.name : p.name + "[" + column + "]", column, kind});
+      }
+    }
+    return slots;
+  }
+
+  // Without a Lattice the system is open: the box is the particles' bounding box.
+  static void bounding_box(Frame& frame) {
+    if (!frame.has("x") || frame.size() == 0) return;
+    for (int a = 0; a < 3; ++a) {
+      const char* name[] = {"x", "y", "z"};
+      if (!frame.has(name[a]) || frame.column(name[a]).type() != ColumnType::Real) continue;
+      const auto v = frame.real(name[a]);
+      const auto [mn, mx] = std::minmax_element(v.begin(), v.end());
+      frame.box.lo[a] = *mn;
+      frame.box.lengths[a] = *mx > *mn ? *mx - *mn : 1.0;
+    }
+  }
+
+  std::unique_ptr<LineReader> in_;
+  bool gz_;
+};
+
+}  // namespace
+
+std::unique_ptr<Reader> make_extxyz_reader(std::unique_ptr<LineReader> in, bool gz) {
+  return std::make_unique<ExtXyzReader>(std::move(in), gz);
+}
+
+}  // namespace kin::formats

@@ -1,0 +1,121 @@
+#include "lammps_dump_columns.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "kin/error.hpp"
+
+namespace kin::formats {
+
+namespace {
+
+bool is_integer_column(std::string_view name) {
+  static constexpr std::array<std::string_view, 8> names = {"id", "type", "mol", "proc",
+                                                           "procp1", "ix", "iy", "iz"};
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The position columns of each style, in order of preference: wrapped Cartesian coordinates
+// are taken as they are; the others are converted.
+struct PositionStyle {
+  DumpLayout::Position position;
+  std::array<std::string_view, 3> names;
+};
+constexpr std::array<PositionStyle, 4> kPositionStyles = {{
+    {DumpLayout::Position::Wrapped, {"x", "y", "z"}},
+    {DumpLayout::Position::Scaled, {"xs", "ys", "zs"}},
+    {DumpLayout::Position::Unwrapped, {"xu", "yu", "zu"}},
+    {DumpLayout::Position::ScaledUnwrapped, {"xsu", "ysu", "zsu"}},
+}};
+
+}  // namespace
+
+DumpLayout DumpLayout::parse(const std::string& columns, const LineReader& where) {
+  DumpLayout layout;
+  const auto names = split_fields(columns);
+  if (names.empty()) where.fail("ITEM: ATOMS names no columns");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (names[i] == names[j]) where.fail("column '" + std::string(names[i]) + "' is named twice in ITEM: ATOMS");
+    }
+  }
+  auto has = [&](std::string_view n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+  const PositionStyle* style = nullptr;
+  for (const auto& s : kPositionStyles) {
+    if (has(s.names[0]) && has(s.names[1])) {
+      style = &s;
+      break;
+    }
+  }
+  if (style != nullptr) {
+    layout.has_position_ = true;
+    layout.position_ = style->position;
+    layout.has_z_ = has(style->names[2]);
+  }
+  const bool has_radius = has("radius");
+  for (const auto name : names) {
+    Slot f{std::string(name), std::string(name), SlotKind::Real};
+    if (is_integer_column(name)) {
+      f.kind = SlotKind::Integer;
+    } else if (name == "element") {
+      f.kind = SlotKind::Text;
+    } else if (name == "diameter" && !has_radius) {
+      f.column = "radius";
+      f.kind = SlotKind::Half;
+    } else if (style != nullptr) {
+      for (int a = 0; a < 3; ++a) {
+        if (name == style->names[a]) f.column = std::string(1, "xyz"[a]);
+      }
+    }
+    layout.slots_.push_back(std::move(f));
+  }
+  return layout;
+}
+
+void DumpLayout::read_atoms(LineReader& in, std::size_t n, Frame& frame) const {
+  frame.resize(n);
+  RowParser rows(slots_, frame, "ATOMS line");
+  const std::string what = "an ATOMS line (" + std::to_string(n) + " atoms in the frame)";
+  for (std::size_t i = 0; i < n; ++i) rows.parse(in, in.expect(what), i);
+
+  // Scaled and unwrapped coordinates become wrapped Cartesian ones.
+  if (has_position_) {
+    auto x = frame.real("x");
+    auto y = frame.real("y");
+    std::span<double> z = has_z_ ? frame.real("z") : std::span<double>();
+    const bool scaled = position_ == Position::Scaled || position_ == Position::ScaledUnwrapped;
+    const bool unwrapped = position_ == Position::Unwrapped || position_ == Position::ScaledUnwrapped;
+    if (scaled || unwrapped) {
+      for (std::size_t i = 0; i < n; ++i) {
+        Vec3 r{x[i], y[i], has_z_ ? z[i] : 0.0};
+        if (scaled) {
+          if (!has_z_) r[2] = 0.5;  // mid-plane of a 2D box
+          r = frame.box.from_fractional(r);
+        }
+        frame.box.wrap(r);
+        x[i] = r[0];
+        y[i] = r[1];
+        if (has_z_) z[i] = r[2];
+      }
+    }
+  }
+
+  // 2D: no z coordinate, or every z and vz exactly zero (LAMMPS writes z = 0 in 2D runs).
+  bool planar = has_position_ && !has_z_;
+  if (has_position_ && has_z_) {
+    const auto z = frame.real("z");
+    planar = std::all_of(z.begin(), z.end(), [](double v) { return v == 0.0; });
+    if (planar && frame.has("vz")) {
+      const auto vz = frame.real("vz");
+      planar = std::all_of(vz.begin(), vz.end(), [](double v) { return v == 0.0; });
+    }
+    if (planar && n == 0) planar = false;
+  }
+  if (planar) {
+    frame.dim = 2;
+    frame.remove("z");
+    if (frame.has("vz")) frame.remove("vz");
+  }
+}
+
+}  // namespace kin::formats

@@ -1,0 +1,29 @@
+#pragma once
+// How the columns of an "ITEM: ATOMS" line map onto a Frame, and the fast row parser.
+#include <string>
+#include <vector>
+
+#include "kin/frame.hpp"
+#include "line_reader.hpp"
+#include "row_parser.hpp"
+
+namespace kin::formats {
+
+class DumpLayout {
+ public:
+  // Builds the layout for a columns line ("id type x y ..."); throws on a column named twice.
+  static DumpLayout parse(const std::string& columns, const LineReader& where);
+  // Reads n ATOMS lines into frame (columns created here), converting scaled and unwrapped
+  // coordinates to wrapped Cartesian ones and detecting 2D (see lammps_dump_columns.cpp).
+  void read_atoms(LineReader& in, std::size_t n, Frame& frame) const;
+
+  enum class Position { Wrapped, Scaled, Unwrapped, ScaledUnwrapped };
+
+ private:
+  std::vector<Slot> slots_;
+  Position position_ = Position::Wrapped;
+  bool has_position_ = false;
+  bool has_z_ = false;
+};
+
+}  // namespace kin::formats

@@ -1,0 +1,98 @@
+#include "line_reader.hpp"
+
+#include <cstring>
+
+#include "kin/error.hpp"
+
+namespace kin::formats {
+
+namespace {
+constexpr std::size_t kBlock = 1 << 20;
+}
+
+LineReader::LineReader(std::unique_ptr<ByteSource> source, std::string name)
+    : source_(std::move(source)), name_(std::move(name)), buf_(kBlock) {}
+
+bool LineReader::fill() {
+  if (eof_) return false;
+  if (pos_ > 0) {
+    std::memmove(buf_.data(), buf_.data() + pos_, end_ - pos_);
+    end_ -= pos_;
+    pos_ = 0;
+  }
+  if (end_ == buf_.size()) buf_.resize(buf_.size() * 2);  // a line longer than the block
+  const std::size_t got = source_->read(buf_.data() + end_, buf_.size() - end_);
+  if (got == 0) {
+    eof_ = true;
+    return false;
+  }
+  end_ += got;
+  return true;
+}
+
+bool LineReader::next(std::string_view& line) {
+  std::size_t scanned = pos_;
+  for (;;) {
+    const void* nl = std::memchr(buf_.data() + scanned, '\n', end_ - scanned);
+    if (nl != nullptr) {
+      const auto at = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.data());
+      std::size_t len = at - pos_;
+      if (len > 0 && buf_[at - 1] == '\r') --len;
+      line = std::string_view(buf_.data() + pos_, len);
+      pos_ = at + 1;
+      ++line_;
+      return true;
+    }
+    const std::size_t offset = end_ - pos_;  // bytes already scanned, relative to pos_
+    if (!fill()) {
+      if (pos_ == end_) return false;
+      // Last line without a newline.
+      std::size_t len = end_ - pos_;
+      if (buf_[end_ - 1] == '\r') --len;
+      line = std::string_view(buf_.data() + pos_, len);
+      pos_ = end_;
+      ++line_;
+      return true;
+    }
+    scanned = pos_ + offset;
+  }
+}
+
+std::string_view LineReader::expect(std::string_view what) {
+  std::string_view line;
+  if (!next(line)) {
+    throw Error(name_ + ":" + std::to_string(line_ + 1) + ": expected " + std::string(what) +
+                ", found end of input (truncated file?)");
+  }
+  return line;
+}
+
+void LineReader::skip_lines(std::int64_t n, std::string_view what) {
+  std::string_view line;
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (!next(line)) {
+      throw Error(name_ + ":" + std::to_string(line_ + 1) + ": expected " + std::string(what) +
+                  " (" + std::to_string(n - i) + " more lines), found end of input (truncated file?)");
+    }
+  }
+}
+
+void LineReader::fail(std::string_view message) const {
+  throw Error(name_ + ":" + std::to_string(line_) + ": " + std::string(message));
+}
+
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> out;
+  Fields f(line);
+  std::string_view field;
+  while (f.next(field)) out.push_back(field);
+  return out;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+}  // namespace kin::formats

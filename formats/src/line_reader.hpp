@@ -1,0 +1,63 @@
+#pragma once
+// Buffered line reader over a ByteSource: big blocks in, string_view lines out, line numbers
+// for messages. Memory is one block plus the longest line.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "byte_source.hpp"
+
+namespace kin::formats {
+
+class LineReader {
+ public:
+  LineReader(std::unique_ptr<ByteSource> source, std::string name);
+
+  // The next line without its '\n' (a trailing '\r' is dropped too). Returns false at the end
+  // of input. The view stays valid until the next call.
+  bool next(std::string_view& line);
+  // Reads the next line, or throws "name:line: expected <what>, found end of input".
+  std::string_view expect(std::string_view what);
+  // Skips n lines quickly; throws like expect() when the input ends first.
+  void skip_lines(std::int64_t n, std::string_view what);
+
+  std::int64_t line_number() const { return line_; }
+  const std::string& name() const { return name_; }
+  // Throws kin::Error "name:line: message" for the current line.
+  [[noreturn]] void fail(std::string_view message) const;
+
+ private:
+  bool fill();  // moves the unread tail to the front and reads more; false at end of input
+  std::unique_ptr<ByteSource> source_;
+  std::string name_;
+  std::vector<char> buf_;
+  std::size_t pos_ = 0;
+  std::size_t end_ = 0;
+  bool eof_ = false;
+  std::int64_t line_ = 0;
+};
+
+// Whitespace-separated fields of a line.
+class Fields {
+ public:
+  explicit Fields(std::string_view line) : p_(line.data()), end_(line.data() + line.size()) {}
+  bool next(std::string_view& field) {
+    while (p_ < end_ && (*p_ == ' ' || *p_ == '\t')) ++p_;
+    if (p_ == end_) return false;
+    const char* start = p_;
+    while (p_ < end_ && *p_ != ' ' && *p_ != '\t') ++p_;
+    field = std::string_view(start, static_cast<std::size_t>(p_ - start));
+    return true;
+  }
+
+ private:
+  const char* p_;
+  const char* end_;
+};
+
+std::vector<std::string_view> split_fields(std::string_view line);
+std::string_view trim(std::string_view s);
+
+}  // namespace kin::formats

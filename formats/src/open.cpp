@@ -1,0 +1,146 @@
+// Opening a trajectory: the format is sniffed from the first bytes, in order (gzip magic,
+// then the HDF5 signature, then the text formats' own first line); the file name is never
+// consulted for reading.
+#include <array>
+#include <cstring>
+#include <functional>
+
+#include "backends.hpp"
+#include "byte_sink.hpp"
+#include "kin/error.hpp"
+#include "kin/number_format.hpp"
+
+namespace kin::formats {
+
+namespace {
+
+constexpr std::size_t kSniff = 4096;
+constexpr std::string_view kHdf5Magic("\x89HDF\r\n\x1a\n", 8);
+
+bool is_gzip(std::string_view head) {
+  return head.size() >= 2 && static_cast<unsigned char>(head[0]) == 0x1f && static_cast<unsigned char>(head[1]) == 0x8b;
+}
+
+// The first non-blank line of a text head (possibly cut at the end of the sniffed bytes).
+std::string_view first_line(std::string_view head) {
+  std::size_t pos = 0;
+  while (pos < head.size()) {
+    auto end = head.find('\n', pos);
+    if (end == std::string_view::npos) end = head.size();
+    const auto line = trim(head.substr(pos, end - pos));
+    if (!line.empty() && line != "\r") return line;
+    pos = end + 1;
+  }
+  return {};
+}
+
+struct TextSniffer {
+  Format format;
+  std::function<bool(std::string_view line)> matches;
+  std::function<std::unique_ptr<Reader>(std::unique_ptr<LineReader>, bool)> make;
+};
+
+const std::array<TextSniffer, 2>& text_sniffers() {
+  static const std::array<TextSniffer, 2> table = {{
+      {Format::LammpsDump, [](std::string_view l) { return l.substr(0, 5) == "ITEM:"; }, make_lammps_dump_reader},
+      {Format::ExtXyz,
+       [](std::string_view l) {
+         if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+         return parse_int(trim(l)).has_value();
+       },
+       make_extxyz_reader},
+  }};
+  return table;
+}
+
+std::unique_ptr<Reader> open_text(std::unique_ptr<ByteSource> source, const std::string& name, bool gz) {
+  std::string head = read_prefix(*source, kSniff);
+  if (head.empty()) throw Error(name + ": empty input");
+  if (head.compare(0, kHdf5Magic.size(), kHdf5Magic) == 0) {
+    throw Error(name + ": HDF5 inside gzip cannot be read; decompress it first");
+  }
+  const auto line = first_line(head);
+  for (const auto& s : text_sniffers()) {
+    if (!s.matches(line)) continue;
+    auto in = std::make_unique<LineReader>(std::make_unique<PrefixedSource>(std::move(head), std::move(source)), name);
+    return s.make(std::move(in), gz);
+  }
+  throw Error(name + ": unknown format (not a LAMMPS dump, extended XYZ or H5MD file)");
+}
+
+std::unique_ptr<Reader> open_source(std::unique_ptr<ByteSource> source, const std::string& name,
+                                    const std::function<std::unique_ptr<Reader>(std::string head)>& hdf5) {
+  std::string head = read_prefix(*source, kSniff);
+  if (head.empty()) throw Error(name + ": empty input");
+  if (head.compare(0, kHdf5Magic.size(), kHdf5Magic) == 0) return hdf5(std::move(head));
+  const bool gz = is_gzip(head);
+  auto replay = std::make_unique<PrefixedSource>(std::move(head), std::move(source));
+  if (gz) {
+    return open_text(std::make_unique<GzipSource>(std::move(replay), name), name, true);
+  }
+  return open_text(std::move(replay), name, false);
+}
+
+}  // namespace
+
+std::string_view to_string(Format format) {
+  switch (format) {
+    case Format::LammpsDump: return "lammps";
+    case Format::ExtXyz: return "extxyz";
+    case Format::H5md: return "h5md";
+  }
+  return "?";
+}
+
+std::optional<Format> parse_format(std::string_view name) {
+  if (name == "lammps" || name == "dump" || name == "lammpstrj") return Format::LammpsDump;
+  if (name == "extxyz" || name == "xyz") return Format::ExtXyz;
+  if (name == "h5md" || name == "h5" || name == "hdf5") return Format::H5md;
+  return std::nullopt;
+}
+
+std::optional<Format> format_from_extension(std::string_view path) {
+  if (ends_with(path, ".gz")) path.remove_suffix(3);
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) {
+    // LAMMPS users name dumps "dump.run" as often as "run.dump".
+    const auto base = slash == std::string_view::npos ? path : path.substr(slash + 1);
+    if (base.substr(0, 5) == "dump.") return Format::LammpsDump;
+    return std::nullopt;
+  }
+  const auto ext = path.substr(dot + 1);
+  if (ext == "dump" || ext == "lammpstrj" || ext == "lammps") return Format::LammpsDump;
+  if (ext == "xyz" || ext == "extxyz") return Format::ExtXyz;
+  if (ext == "h5" || ext == "h5md" || ext == "hdf5") return Format::H5md;
+  const auto base = slash == std::string_view::npos ? path : path.substr(slash + 1);
+  if (base.substr(0, 5) == "dump.") return Format::LammpsDump;
+  return std::nullopt;
+}
+
+std::unique_ptr<Reader> open_reader(const std::string& path) {
+  const std::string name = path == "-" ? "stdin" : path;
+  return open_source(std::make_unique<FdSource>(path), name, [&](std::string) -> std::unique_ptr<Reader> {
+    if (path == "-") throw Error("stdin: H5MD (HDF5) needs a seekable file; give its path instead of '-'");
+    return make_h5md_reader(path);
+  });
+}
+
+std::unique_ptr<Reader> open_reader_from_memory(std::string bytes, std::string name) {
+  auto keep = std::make_shared<std::string>(bytes);
+  return open_source(std::make_unique<MemorySource>(std::move(bytes)), name,
+                     [&](std::string) { return make_h5md_reader_from_memory(*keep, name); });
+}
+
+std::unique_ptr<Writer> open_writer(const std::string& path, Format format) {
+  switch (format) {
+    case Format::LammpsDump: return make_lammps_dump_writer(path);
+    case Format::ExtXyz: return make_extxyz_writer(path);
+    case Format::H5md:
+      if (ends_with(path, ".gz")) throw Error(path + ": H5MD compresses its own datasets; drop the .gz");
+      return make_h5md_writer(path);
+  }
+  throw Error("unknown output format");
+}
+
+}  // namespace kin::formats

@@ -1,0 +1,42 @@
+#pragma once
+// The per-particle row parser shared by the text readers: one whitespace-separated field per
+// slot, each parsed with std::from_chars straight into its frame column.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "kin/frame.hpp"
+#include "line_reader.hpp"
+
+namespace kin::formats {
+
+enum class SlotKind { Integer, Real, Half, Text, Logical };  // Half: stored as value / 2
+
+struct Slot {
+  std::string label;   // name in the file, for messages
+  std::string column;  // frame column it fills
+  SlotKind kind;
+};
+
+class RowParser {
+ public:
+  // Creates (or finds) every slot's column in frame, already sized. row_name names a row in
+  // messages ("ATOMS line").
+  RowParser(const std::vector<Slot>& slots, Frame& frame, std::string row_name);
+  // Parses row i; throws "name:line: ..." on a bad token or a wrong field count.
+  void parse(const LineReader& in, std::string_view line, std::size_t i);
+
+ private:
+  struct Target {  // small, for the inner loop
+    SlotKind kind;
+    std::size_t slot;  // index into slots_
+    double* real = nullptr;
+    std::int64_t* integer = nullptr;
+    std::string* text = nullptr;
+  };
+  std::vector<Slot> slots_;  // a copy: callers pass temporaries
+  std::vector<Target> targets_;
+  std::string what_;
+};
+
+}  // namespace kin::formats

@@ -1,0 +1,15 @@
+#pragma once
+// Writing one cell of a column as text, shared by the text writers.
+#include <string>
+#include <string_view>
+
+#include "kin/frame.hpp"
+
+namespace kin::formats {
+
+// Appends column c's value at row i: numbers in shortest round-trip form, text as it is.
+// Throws naming `where` when a text value is empty or holds whitespace (it could not be read
+// back as one field).
+void append_cell(std::string& out, const Column& c, std::size_t i, std::string_view where);
+
+}  // namespace kin::formats

@@ -1,0 +1,17 @@
+add_library(kin
+  src/box.cpp
+  src/frame.cpp
+  src/number_format.cpp
+)
+add_library(kin::kin ALIAS kin)
+target_compile_features(kin PUBLIC cxx_std_20)
+target_include_directories(kin PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(kin PROPERTIES EXPORT_NAME kin POSITION_INDEPENDENT_CODE ON)
+kin_set_warnings(kin)
+
+install(TARGETS kin EXPORT kinTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

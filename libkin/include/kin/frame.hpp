@@ -1,0 +1,104 @@
+#pragma once
+// Frame: one snapshot of a particle system, as structure of arrays.
+//
+// Columns are named and typed (integer, real or text) and kept in a stable order: the
+// canonical columns first (id type x y z vx vy vz radius omegaz), then every other column in
+// the order it was added. A tool adds its columns and passes the frame on.
+// Metadata is an ordered string map with typed accessors; documented keys: pressure, density,
+// mean_diameter, strain, inertial_number. The Lees-Edwards shear rate lives on the Box.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "kin/box.hpp"
+
+namespace kin {
+
+enum class ColumnType { Integer, Real, Text };
+
+std::string_view to_string(ColumnType type);
+
+struct Column {
+  std::string name;
+  std::variant<std::vector<std::int64_t>, std::vector<double>, std::vector<std::string>> data;
+
+  ColumnType type() const { return static_cast<ColumnType>(data.index()); }
+  std::size_t size() const;
+  void resize(std::size_t n);
+};
+
+// Rank of a canonical column name (0..9), or nullopt for any other name.
+std::optional<int> canonical_rank(std::string_view name);
+
+class Metadata {
+ public:
+  using Entry = std::pair<std::string, std::string>;
+
+  void set(std::string key, std::string value);
+  void set(std::string key, double value);  // shortest round-trip text
+  bool has(std::string_view key) const { return find(key) != nullptr; }
+  const std::string* find(std::string_view key) const;
+  // The value as a number; throws kin::Error if present but not numeric.
+  std::optional<double> number(std::string_view key) const;
+  void erase(std::string_view key);
+  const std::vector<Entry>& entries() const { return entries_; }
+  bool empty() const { return entries_.empty(); }
+  void clear() { entries_.clear(); }
+  friend bool operator==(const Metadata&, const Metadata&) = default;
+
+ private:
+  std::vector<Entry> entries_;  // insertion order, keys unique
+};
+
+class Frame {
+ public:
+  std::int64_t step = 0;
+  double time = std::numeric_limits<double>::quiet_NaN();  // NaN: the source had no time
+  Box box;
+  int dim = 3;
+  Metadata meta;
+
+  std::size_t size() const { return n_; }
+  // Sets the particle count; every column is resized (new entries zero or empty).
+  void resize(std::size_t n);
+  // Removes all columns and metadata, keeps capacity where it can.
+  void clear();
+
+  bool has(std::string_view name) const { return index_of(name).has_value(); }
+  const std::vector<Column>& columns() const { return columns_; }
+  const Column& column(std::string_view name) const;
+  std::optional<std::size_t> index_of(std::string_view name) const;
+
+  // Adds a column of the given type (sized n) at its stable place, or returns the existing one
+  // if it has that type; throws if it exists with another type.
+  Column& add(std::string_view name, ColumnType type);
+  std::span<double> add_real(std::string_view name);
+  std::span<std::int64_t> add_integer(std::string_view name);
+  void remove(std::string_view name);
+  // Keeps only the named columns (in their stable order); throws on a name not present.
+  void select(const std::vector<std::string>& names);
+
+  // Typed views; throw kin::Error naming the column when it is missing or of another type.
+  std::span<const double> real(std::string_view name) const;
+  std::span<double> real(std::string_view name);
+  std::span<const std::int64_t> integer(std::string_view name) const;
+  std::span<std::int64_t> integer(std::string_view name);
+  std::span<const std::string> text(std::string_view name) const;
+  std::span<std::string> text(std::string_view name);
+
+  friend bool operator==(const Frame&, const Frame&);
+
+ private:
+  Column& column_mut(std::string_view name);
+  std::size_t n_ = 0;
+  std::vector<Column> columns_;
+};
+
+}  // namespace kin

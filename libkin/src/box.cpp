@@ -1,0 +1,70 @@
+#include "kin/box.hpp"
+
+namespace kin {
+
+Vec3 Box::centre() const { return from_fractional({0.5, 0.5, 0.5}); }
+
+std::array<Vec3, 3> Box::edges() const {
+  return {Vec3{length(0), 0.0, 0.0}, Vec3{xy, length(1), 0.0}, Vec3{xz, yz, length(2)}};
+}
+
+Vec3 Box::to_fractional(const Vec3& r) const {
+  // Back substitution through the upper triangular edge matrix.
+  const double dz = r[2] - lo[2];
+  const double s2 = dz / length(2);
+  const double dy = r[1] - lo[1] - s2 * yz;
+  const double s1 = dy / length(1);
+  const double dx = r[0] - lo[0] - s1 * xy - s2 * xz;
+  return {dx / length(0), s1, s2};
+}
+
+Vec3 Box::from_fractional(const Vec3& s) const {
+  return {lo[0] + s[0] * length(0) + s[1] * xy + s[2] * xz, lo[1] + s[1] * length(1) + s[2] * yz,
+          lo[2] + s[2] * length(2)};
+}
+
+Box::Image Box::minimum_image(const Vec3& d) const {
+  Vec3 r = d;
+  if (periodic[2]) {
+    const double n = std::nearbyint(r[2] / length(2));
+    r[0] -= n * xz;
+    r[1] -= n * yz;
+    r[2] -= n * length(2);
+  }
+  int image_y = 0;
+  if (periodic[1]) {
+    const double n = std::nearbyint(r[1] / length(1));
+    r[0] -= n * xy;
+    r[1] -= n * length(1);
+    image_y = static_cast<int>(n);
+  }
+  if (periodic[0]) r[0] -= std::nearbyint(r[0] / length(0)) * length(0);
+  return {r, image_y, -image_y * shear_velocity()};
+}
+
+std::array<int, 3> Box::wrap(Vec3& r) const {
+  // Fractional coordinates are independent, so one floor each gives the image counts.
+  const Vec3 s = to_fractional(r);
+  std::array<int, 3> image{0, 0, 0};
+  const auto e = edges();
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!periodic[axis]) continue;
+    const double n = std::floor(s[axis]);
+    if (n == 0.0) continue;
+    for (int c = 0; c < 3; ++c) r[c] -= n * e[axis][c];
+    image[axis] = static_cast<int>(n);
+  }
+  return image;
+}
+
+void Box::wrap(Vec3& r, double& vx) const {
+  const auto image = wrap(r);
+  vx -= image[1] * shear_velocity();
+}
+
+bool operator==(const Box& a, const Box& b) {
+  return a.lo == b.lo && a.lengths == b.lengths && a.xy == b.xy && a.xz == b.xz && a.yz == b.yz &&
+         a.periodic == b.periodic && a.shear_rate == b.shear_rate;
+}
+
+}  // namespace kin

@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(kin_test_support INTERFACE)
+target_include_directories(kin_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# One test program per module, tests discovered into ctest.
+function(kin_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE kin::kin kin::formats kin_test_support GTest::gtest_main hdf5::hdf5 ZLIB::ZLIB)
+  kin_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+kin_unit_test(libkin_tests
+  libkin/box_test.cpp
+  libkin/frame_test.cpp
+  libkin/number_format_test.cpp)
+kin_unit_test(formats_tests
+  formats/lammps_dump_test.cpp
+  formats/extxyz_test.cpp
+  formats/h5md_test.cpp
+  formats/roundtrip_test.cpp
+  formats/bad_input_test.cpp
+  formats/stream_test.cpp)
+
+# End-to-end tests of the tools: shell scripts given the build's tool folder.
+set(KIN_TOOLS_DIR $<TARGET_FILE_DIR:kin-convert>)
+foreach(script kin_convert_test kin_info_test)
+  add_test(NAME tools.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/${script}.sh ${KIN_TOOLS_DIR})
+  set_tests_properties(tools.${script} PROPERTIES LABELS tools SKIP_RETURN_CODE 77)
+endforeach()
+
+# Interoperability with other programs' files; skipped (77) where the program is absent.
+add_test(NAME interop.lammps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/lammps_test.sh ${KIN_TOOLS_DIR})
+foreach(script ase_test h5md_readers_test)
+  add_test(NAME interop.${script} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/interop/${script}.py ${KIN_TOOLS_DIR})
+endforeach()
+set_tests_properties(interop.lammps interop.ase_test interop.h5md_readers_test PROPERTIES LABELS interop SKIP_RETURN_CODE 77)
+
+# find_package(kin) from an outside project against an install in a temporary prefix.
+add_test(NAME find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/find-package/run.sh
+  ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/find-package ${CMAKE_COMMAND})
+set_tests_properties(find_package PROPERTIES LABELS install)

@@ -1,0 +1,70 @@
+"""Extended XYZ interoperability with ASE: ASE's files are read by kin, kin's by ASE."""
+import os
+import subprocess
+import sys
+import tempfile
+
+try:
+    import numpy as np
+    import ase
+    import ase.io
+except ImportError as e:
+    print(f"SKIP: {e}; 'make deps' installs python3-ase")
+    sys.exit(77)
+
+tools = sys.argv[1]
+failures = 0
+
+
+def check(ok, what):
+    global failures
+    if not ok:
+        print("FAIL:", what)
+        failures += 1
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    rng = np.random.default_rng(7)
+    cell = [[10.0, 0.0, 0.0], [2.5, 8.0, 0.0], [0.5, -1.0, 6.0]]
+    frames = []
+    for k in range(3):
+        atoms = ase.Atoms("Ar" * 20, positions=rng.uniform(0, 5, (20, 3)), cell=cell, pbc=True)
+        atoms.set_velocities(rng.normal(size=(20, 3)))
+        atoms.info["pressure"] = 1.5 + k
+        frames.append(atoms)
+    ase_file = os.path.join(tmp, "ase.xyz")
+    ase.io.write(ase_file, frames, format="extxyz")
+
+    # ASE -> kin (LAMMPS dump and back to extxyz) -> ASE: same numbers, bit for bit.
+    dump = os.path.join(tmp, "k.dump")
+    subprocess.run([f"{tools}/kin-convert", ase_file, dump], check=True)
+    info = subprocess.run([f"{tools}/kin-info", ase_file], check=True, capture_output=True, text=True).stdout
+    check("frames: 3" in info and "particles: 20" in info, f"kin-info of ASE's file: {info}")
+    check("meta pressure: 1.5" in info, "ASE's info key lost")
+    ours = os.path.join(tmp, "kin.xyz")
+    subprocess.run([f"{tools}/kin-convert", ase_file, ours], check=True)
+    back = ase.io.read(ours, index=":", format="extxyz")
+    check(len(back) == 3, f"ASE read {len(back)} frames of kin's file")
+    # ASE writes fixed-point numbers: compare with what ASE reads from its own file.
+    written = ase.io.read(ase_file, index=":", format="extxyz")
+    for k, (a, b) in enumerate(zip(written, back)):
+        check(np.array_equal(a.get_positions(), b.get_positions()), f"positions differ in frame {k}")
+        check(np.array_equal(a.cell.array, b.cell.array), f"cell differs in frame {k}: {b.cell.array}")
+        check(list(b.pbc) == [True, True, True], f"pbc {b.pbc}")
+        check(np.array_equal(a.arrays["momenta"], b.arrays["momenta"]), f"momenta differ in frame {k}")
+        check(b.info.get("pressure") == 1.5 + k, f"info {b.info}")
+
+    # A 2D kin frame from a LAMMPS-style dump: ASE sees z = 0 and the triclinic cell.
+    text = ("ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS xy xz yz pp pp pp\n"
+            "0 11 1\n0 8 0\n-0.5 0.5 0\nITEM: ATOMS id type x y vx vy\n1 1 0.1 0.2 3 4\n2 1 5 6 7 8\n")
+    with open(os.path.join(tmp, "a.dump"), "w") as f:
+        f.write(text)
+    out = os.path.join(tmp, "a.xyz")
+    subprocess.run([f"{tools}/kin-convert", os.path.join(tmp, "a.dump"), out], check=True)
+    a = ase.io.read(out, format="extxyz")
+    check(np.array_equal(a.get_positions(), [[0.1, 0.2, 0.0], [5.0, 6.0, 0.0]]), f"2D positions {a.get_positions()}")
+    check(np.array_equal(a.cell.array, [[10, 0, 0], [1, 8, 0], [0, 0, 1]]), f"2D cell {a.cell.array}")
+    check(a.info.get("dimension") == 2 and a.info.get("Timestep") == 5, f"info {a.info}")
+
+print(f"{3 * 5 + 5 - failures} passed, {failures} failed")
+sys.exit(1 if failures else 0)

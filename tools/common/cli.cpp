@@ -1,0 +1,132 @@
+#include "cli.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "kin/error.hpp"
+
+namespace kin::tools {
+
+namespace {
+std::string g_tool = "kin";
+bool g_quiet = false;
+
+double now_seconds() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+void warn(const std::string& message) { std::cerr << g_tool << ": warning: " << message << '\n'; }
+void info(const std::string& message) {
+  if (!g_quiet) std::cerr << g_tool << ": " << message << '\n';
+}
+void error(const std::string& message) { std::cerr << g_tool << ": error: " << message << '\n'; }
+
+int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  g_tool = app.get_name();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    error(e.what());
+    std::cerr << "Run with --help for usage.\n";
+    return kExitUsage;
+  }
+  int status = 0;
+  try {
+    status = body();
+  } catch (const kin::Error& e) {
+    error(e.what());
+    status = kExitData;
+  } catch (const std::bad_alloc&) {
+    error("out of memory");
+    status = kExitData;
+  } catch (const std::exception& e) {
+    error(e.what());
+    status = kExitData;
+  }
+  // What went to stdout must have arrived: a full disk or closed pipe is a failure.
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    error("write error on stdout");
+    if (status == 0) status = kExitData;
+  }
+  return status;
+}
+
+void add_verbosity(CLI::App& app, Verbosity& v) {
+  app.add_flag("-q,--quiet", v.quiet, "Print nothing on stderr but errors and warnings");
+  app.add_flag("-v,--verbose", v.verbose, "Print more about what is done");
+  app.callback([&v] { g_quiet = v.quiet; });
+}
+
+FrameSelection parse_frame_selection(const std::string& text) {
+  FrameSelection s;
+  std::vector<std::string> parts{""};
+  for (const char c : text) {
+    if (c == ':') {
+      parts.emplace_back();
+    } else {
+      parts.back() += c;
+    }
+  }
+  if (parts.size() > 3) throw CLI::ValidationError("--frames", "expected FIRST:LAST:STEP, got '" + text + "'");
+  auto number = [&](const std::string& p) -> std::int64_t {
+    std::size_t used = 0;
+    long long v = 0;
+    try {
+      v = std::stoll(p, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != p.size() || v < 0) {
+      throw CLI::ValidationError("--frames", "'" + p + "' is not a frame index (0, 1, ...) in '" + text + "'");
+    }
+    return v;
+  };
+  if (!parts[0].empty()) s.first = number(parts[0]);
+  if (parts.size() == 1) {
+    s.last = s.first + 1;  // a single index selects that frame
+    return s;
+  }
+  if (!parts[1].empty()) s.last = number(parts[1]);
+  if (parts.size() == 3 && !parts[2].empty()) s.step = number(parts[2]);
+  if (s.step < 1) throw CLI::ValidationError("--frames", "STEP must be at least 1");
+  return s;
+}
+
+void add_frames_option(CLI::App& app, FrameSelection& selection) {
+  app.add_option_function<std::string>(
+         "--frames", [&selection](const std::string& t) { selection = parse_frame_selection(t); },
+         "Frames to use, FIRST:LAST:STEP counted from 0, LAST excluded (like a Python slice): "
+         "'::10' every tenth, '5:' from the sixth, '3' the fourth only")
+      ->type_name("SLICE");
+}
+
+bool stdin_is_terminal_input(const std::string& input) { return input == "-" && ::isatty(0); }
+
+Progress::Progress(bool enabled) : enabled_(enabled && ::isatty(2)) {}
+
+Progress::~Progress() {
+  if (shown_) std::cerr << '\n';
+}
+
+void Progress::update(const std::string& text) {
+  if (!enabled_) return;
+  const double t = now_seconds();
+  if (last_ >= 0.0 && t - last_ < 1.0) return;
+  last_ = t;
+  std::cerr << '\r' << g_tool << ": " << text << "\033[K" << std::flush;
+  shown_ = true;
+}
+
+}  // namespace kin::tools

@@ -1,0 +1,66 @@
+#pragma once
+// What every kin tool shares: the error and exit-status policy, frame selection, output
+// checks and progress. A tool's main is: build a CLI::App, declare options (the shared ones
+// through these helpers), then `return kin::tools::run(app, argc, argv, body)`.
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace kin::tools {
+
+// Exit statuses: 0 success (and --help), 1 bad data, 2 bad usage.
+inline constexpr int kExitData = 1;
+inline constexpr int kExitUsage = 2;
+
+// Parses argv and runs body. kin::Error and other exceptions become "<tool>: error: <what>"
+// on stderr and status 1; CLI11 parse errors status 2. stdout is flushed and checked before a
+// 0 is returned (a full disk is a failure).
+int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
+
+// "<tool>: warning: ..." / "<tool>: ..." on stderr (the tool name comes from the App).
+void warn(const std::string& message);
+void info(const std::string& message);  // silenced by -q
+void error(const std::string& message);
+
+// -q/--quiet and -v/--verbose.
+struct Verbosity {
+  bool quiet = false;
+  bool verbose = false;
+};
+void add_verbosity(CLI::App& app, Verbosity& v);
+
+// --frames FIRST:LAST:STEP, 0-based like a Python slice (LAST excluded, each part optional:
+// "::10" is every tenth frame, "5:" from the sixth on).
+struct FrameSelection {
+  std::int64_t first = 0;
+  std::optional<std::int64_t> last;
+  std::int64_t step = 1;
+
+  bool wanted(std::int64_t index) const {
+    return index >= first && (!last || index < *last) && (index - first) % step == 0;
+  }
+  bool past_end(std::int64_t index) const { return last && index >= *last; }
+};
+FrameSelection parse_frame_selection(const std::string& text);  // throws CLI::ValidationError
+void add_frames_option(CLI::App& app, FrameSelection& selection);
+
+// True when the input is stdin ("-") attached to a terminal: print usage instead of waiting.
+bool stdin_is_terminal_input(const std::string& input);
+
+// A progress line on stderr, at most once a second, only when stderr is a terminal.
+class Progress {
+ public:
+  explicit Progress(bool enabled);
+  ~Progress();
+  void update(const std::string& text);
+
+ private:
+  bool enabled_;
+  double last_ = -1.0;
+  bool shown_ = false;
+};
+
+}  // namespace kin::tools
