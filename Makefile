@@ -44,15 +44,19 @@ test-asan: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L 'unit|tools'
 
-# libFuzzer targets, one per reader, each run for FUZZ_SECONDS.
-fuzz: deps
+# libFuzzer targets, one per reader, each run for FUZZ_SECONDS (H5MD seeds are made from the
+# text seeds). Leak checking is left to `make test-asan`: libhdf5 itself leaks a little on
+# corrupt files, and its huge allocations from corrupt headers return null, as in production.
+fuzz: build
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKIN_FUZZ=ON -DBUILD_TESTING=OFF
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_lammps_dump fuzz_extxyz fuzz_h5md
+	@mkdir -p $(FUZZ_BUILD)/seeds/h5md && for s in fuzz/seeds/lammps_dump/* fuzz/seeds/extxyz/*; do \
+	  $(BUILD)/tools/kin-convert -q --frames 0 $$s $(FUZZ_BUILD)/seeds/h5md/$$(basename $$s).h5 || exit 1; done
 	@for t in lammps_dump extxyz h5md; do \
-	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; seeds=fuzz/seeds/$$t; [ -d $$seeds ] || seeds=$(FUZZ_BUILD)/seeds/$$t; \
 	  echo "fuzz_$$t: $(FUZZ_SECONDS) s"; \
-	  $(FUZZ_BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=4096 \
-	    -artifact_prefix=$(FUZZ_BUILD)/fuzz_$$t- $(FUZZ_BUILD)/corpus/$$t fuzz/seeds/$$t || exit 1; \
+	  ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=0 $(FUZZ_BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=4096 -detect_leaks=0 -max_len=262144 -timeout=10 \
+	    -artifact_prefix=$(FUZZ_BUILD)/fuzz_$$t- $(FUZZ_BUILD)/corpus/$$t $$seeds || exit 1; \
 	done
 
 bench: build

@@ -33,15 +33,13 @@ class ExtXyzReader : public Reader {
     std::int64_t n = 0;
     if (!read_count(n)) return false;
     frame.clear();
-    frame.resize(static_cast<std::size_t>(n));
     const std::string comment(in_->expect("the comment line of an extended XYZ frame"));
     std::vector<Property> props;
     bool has_lattice = false;
     read_comment(comment, frame, props, has_lattice);
 
-    RowParser rows(slots_for(props), frame, "particle line");
-    const std::string what = "a particle line (" + std::to_string(n) + " in the frame)";
-    for (std::int64_t i = 0; i < n; ++i) rows.parse(*in_, in_->expect(what), static_cast<std::size_t>(i));
+    read_rows(*in_, static_cast<std::size_t>(n), slots_for(props), frame, "particle line",
+              "a particle line (" + std::to_string(n) + " in the frame)");
 
     if (!has_lattice) bounding_box(frame);
     if (frame.dim == 2) {

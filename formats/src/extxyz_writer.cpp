@@ -25,11 +25,6 @@ char type_code(ColumnType t) {
   return 'R';
 }
 
-// One written field: a column, or the implicit zero z of a 2D frame.
-struct Source {
-  const Column* column;  // null: write 0
-};
-
 class ExtXyzWriter : public Writer {
  public:
   explicit ExtXyzWriter(const std::string& path) : out_(path), path_(path) {}
@@ -38,10 +33,10 @@ class ExtXyzWriter : public Writer {
     buf_.clear();
     append_number(buf_, static_cast<std::int64_t>(f.size()));
     buf_ += '\n';
-    std::vector<Source> sources;
+    std::vector<const Column*> sources;  // null: the zero z of a 2D frame
     const std::string properties = plan(f, sources);
     write_comment(f, properties);
-    write_rows(f, sources);
+    write_rows(buf_, out_, sources, f.size(), path_);
     out_.write(buf_);
   }
 
@@ -51,7 +46,7 @@ class ExtXyzWriter : public Writer {
   // Properties= value and the order of fields. Columns Px Py Pz (all real) are written as one
   // 3-vector property (pos, velo, forces or P), as ASE and OVITO expect; in 2D, x y and vx vy
   // make pos and velo with a zero z.
-  std::string plan(const Frame& f, std::vector<Source>& sources) const {
+  std::string plan(const Frame& f, std::vector<const Column*>& sources) const {
     std::string props;
     auto add = [&](std::string_view name, char type, int count) {
       if (!props.empty()) props += ':';
@@ -75,15 +70,15 @@ class ExtXyzWriter : public Writer {
         const bool planar = f.dim == 2 && (prefix.empty() || prefix == "v");
         if (real_named(k + 1, prefix + "y") && (planar || real_named(k + 2, prefix + "z"))) {
           add(vector_property(prefix), 'R', 3);
-          sources.push_back({&cols[k]});
-          sources.push_back({&cols[k + 1]});
-          sources.push_back({planar ? nullptr : &cols[k + 2]});
+          sources.push_back(&cols[k]);
+          sources.push_back(&cols[k + 1]);
+          sources.push_back(planar ? nullptr : &cols[k + 2]);
           k += planar ? 1 : 2;
           continue;
         }
       }
       add(c.name, type_code(c.type()), 1);
-      sources.push_back({&c});
+      sources.push_back(&c);
     }
     return props;
   }
@@ -124,24 +119,6 @@ class ExtXyzWriter : public Writer {
     }
     buf_ += line;
     buf_ += '\n';
-  }
-
-  void write_rows(const Frame& f, const std::vector<Source>& sources) {
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      for (std::size_t k = 0; k < sources.size(); ++k) {
-        if (k > 0) buf_ += ' ';
-        if (sources[k].column == nullptr) {
-          buf_ += '0';
-          continue;
-        }
-        append_cell(buf_, *sources[k].column, i, path_);
-      }
-      buf_ += '\n';
-      if (buf_.size() > (1 << 20)) {
-        out_.write(buf_);
-        buf_.clear();
-      }
-    }
   }
 
   TextOutput out_;

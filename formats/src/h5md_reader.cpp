@@ -1,7 +1,10 @@
 // H5MD reader (layout in h5md_layout.hpp). Reads kin's files and other writers' (ESPResSo,
 // MDAnalysis, pyh5md): the first particle group, time-dependent or fixed elements, a box
 // given as a vector or a matrix, Lees-Edwards offsets, scalar observables as metadata.
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <optional>
 
@@ -69,7 +72,7 @@ class H5mdReader : public Reader {
       }
     }
     if (clock_ == nullptr) throw Error(where_ + ": no time-dependent particle data");
-    frames_ = h5::dims_of(clock_->value.get())[0];
+    frames_ = extent(clock_->value.get(), 0, clock_->name);
     steps_ = read_steps(group_.get(), clock_->name);
     times_ = read_times(group_.get(), clock_->name);
     if (h5::is_group(group_.get(), "lees_edwards")) {
@@ -112,7 +115,7 @@ class H5mdReader : public Reader {
     if (!h5::exists(g.get(), "step")) throw Error(where_ + ": " + element + " has no step dataset");
     Handle ds = h5::open_dataset(g.get(), "step", where_);
     const auto dims = h5::dims_of(ds.get());
-    const hsize_t rows = h5::dims_of(h5::open_dataset(g.get(), "value", where_).get())[0];
+    const hsize_t rows = extent(h5::open_dataset(g.get(), "value", where_).get(), 0, element);
     std::vector<std::int64_t> steps(rows);
     if (dims.empty()) {  // H5MD's fixed interval form: step = offset + k * interval
       std::int64_t interval = 0;
@@ -186,6 +189,7 @@ class H5mdReader : public Reader {
     }
     s.kind = kind_of_dataset(s.value.get());
     const auto dims = h5::dims_of(s.value.get());
+    if (s.timed && dims.empty()) throw Error(where_ + ": " + name + "/value has no frame axis");
     const std::size_t per = dims.size() - (s.timed ? 1 : 0);  // rank of one frame's value
     if (particles) {
       if (per == 1) {
@@ -199,6 +203,16 @@ class H5mdReader : public Reader {
       }
     }
     out.push_back(std::move(s));
+  }
+
+  // Size of a dataset along an axis, checked: a corrupt header must not become a giant
+  // allocation or an out-of-range index.
+  hsize_t extent(hid_t dataset, std::size_t axis, const std::string& element) const {
+    constexpr hsize_t kMax = hsize_t{1} << 31;
+    const auto dims = h5::dims_of(dataset);
+    if (axis >= dims.size()) throw Error(where_ + ": " + element + " has too few dimensions");
+    if (dims[axis] > kMax) throw Error(where_ + ": " + element + " claims " + std::to_string(dims[axis]) + " entries (corrupt file?)");
+    return dims[axis];
   }
 
   // The row of a timed source for the current frame: the frame's own row when the source has
@@ -268,7 +282,7 @@ class H5mdReader : public Reader {
   void read_particles(Frame& frame) {
     // Particle count: ids other than the fill -1 when ids are stored, else the dataset width.
     std::size_t n = 0;
-    const auto width = [](const Source& s) { return static_cast<std::size_t>(h5::dims_of(s.value.get())[s.timed ? 1 : 0]); };
+    const auto width = [&](const Source& s) { return static_cast<std::size_t>(extent(s.value.get(), s.timed ? 1 : 0, s.name)); };
     n = width(*clock_);
     std::vector<std::int64_t> ids;
     for (Source& s : sources_) {
@@ -376,7 +390,11 @@ std::unique_ptr<Reader> make_h5md_reader_from_memory(std::string bytes, const st
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5Pset_fapl_core(fapl.get(), 1 << 16, 0);
   H5Pset_file_image(fapl.get(), bytes.data(), bytes.size());
-  return std::make_unique<H5mdReader>(open_file(name, fapl.get(), name), name);
+  // The core driver still looks at a file of the given name when one exists: use a name that
+  // does not, and `name` for messages.
+  static std::atomic<long> counter{0};
+  const std::string image = "/nonexistent/kin-memory-image-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  return std::make_unique<H5mdReader>(open_file(image, fapl.get(), name), name);
 }
 
 }  // namespace kin::formats

@@ -17,6 +17,10 @@ Handle string_type(bool variable, std::size_t size) {
   return t;
 }
 
+// Rows per chunk of small series (step, time, box, observables): small files stay small,
+// long runs do not pay a chunk per frame.
+constexpr hsize_t kRowsPerChunk = 128;
+
 hsize_t product(const std::vector<hsize_t>& v) {
   return std::accumulate(v.begin(), v.end(), hsize_t{1}, std::multiplies<>());
 }
@@ -194,7 +198,7 @@ Series::Series(hid_t parent, const std::string& name, Kind kind, std::vector<hsi
     : kind_(kind), shape_(std::move(shape)), particles_(particles), where_(where) {
   group_ = create_group(parent, name, where);
   auto scalar_series = [&](const char* n, hid_t type) {
-    const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = 1024;
+    const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = kRowsPerChunk;
     Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
     Handle dcpl = creation_plist(H5P_DATASET_CREATE, false);
     H5Pset_chunk(dcpl.get(), 1, &chunk);
@@ -208,7 +212,7 @@ Series::Series(hid_t parent, const std::string& name, Kind kind, std::vector<hsi
   const int rank = 1 + static_cast<int>(shape_.size());
   std::vector<hsize_t> dims(rank, 0), maxdims(rank), chunk(rank);
   maxdims[0] = H5S_UNLIMITED;
-  chunk[0] = 1;
+  chunk[0] = particles_ ? 1 : kRowsPerChunk;  // a frame per chunk for particle data
   for (std::size_t k = 0; k < shape_.size(); ++k) {
     dims[k + 1] = shape_[k];
     maxdims[k + 1] = (particles_ && k == 0) ? H5S_UNLIMITED : shape_[k];

@@ -73,10 +73,7 @@ DumpLayout DumpLayout::parse(const std::string& columns, const LineReader& where
 }
 
 void DumpLayout::read_atoms(LineReader& in, std::size_t n, Frame& frame) const {
-  frame.resize(n);
-  RowParser rows(slots_, frame, "ATOMS line");
-  const std::string what = "an ATOMS line (" + std::to_string(n) + " atoms in the frame)";
-  for (std::size_t i = 0; i < n; ++i) rows.parse(in, in.expect(what), i);
+  read_rows(in, n, slots_, frame, "ATOMS line", "an ATOMS line (" + std::to_string(n) + " atoms in the frame)");
 
   // Scaled and unwrapped coordinates become wrapped Cartesian ones.
   if (has_position_) {

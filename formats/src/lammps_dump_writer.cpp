@@ -78,18 +78,9 @@ class LammpsDumpWriter : public Writer {
       buf_ += c.name;
     }
     buf_ += '\n';
-    const auto& cols = f.columns();
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      for (std::size_t k = 0; k < cols.size(); ++k) {
-        if (k > 0) buf_ += ' ';
-        append_cell(buf_, cols[k], i, path_);
-      }
-      buf_ += '\n';
-      if (buf_.size() > (1 << 20)) {
-        out_.write(buf_);
-        buf_.clear();
-      }
-    }
+    std::vector<const Column*> columns;
+    for (const Column& c : f.columns()) columns.push_back(&c);
+    write_rows(buf_, out_, columns, f.size(), path_);
   }
 
   TextOutput out_;

@@ -1,6 +1,8 @@
 #include "row_parser.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <memory>
 
 namespace kin::formats {
 
@@ -81,6 +83,23 @@ void RowParser::parse(const LineReader& in, std::string_view line, std::size_t i
   if (k != nf) {
     in.fail(what_ + " has " + std::to_string(k) + " fields, header names " + std::to_string(nf));
   }
+}
+
+void read_rows(LineReader& in, std::size_t n, const std::vector<Slot>& slots, Frame& frame, const std::string& row_name,
+               const std::string& what) {
+  constexpr std::size_t kFirst = 1 << 12;
+  std::size_t capacity = std::min(n, kFirst);
+  frame.resize(capacity);
+  auto rows = std::make_unique<RowParser>(slots, frame, row_name);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == capacity) {
+      capacity = std::min(n, 2 * capacity);
+      frame.resize(capacity);
+      rows = std::make_unique<RowParser>(slots, frame, row_name);  // columns moved
+    }
+    rows->parse(in, in.expect(what), i);
+  }
+  if (n == 0) frame.resize(0);
 }
 
 }  // namespace kin::formats

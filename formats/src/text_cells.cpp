@@ -21,4 +21,23 @@ void append_cell(std::string& out, const Column& c, std::size_t i, std::string_v
   }
 }
 
+void write_rows(std::string& buf, TextOutput& out, const std::vector<const Column*>& columns, std::size_t n,
+                std::string_view where) {
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      if (k > 0) buf += ' ';
+      if (columns[k] == nullptr) {
+        buf += '0';
+      } else {
+        append_cell(buf, *columns[k], i, where);
+      }
+    }
+    buf += '\n';
+    if (buf.size() > (1 << 20)) {
+      out.write(buf);
+      buf.clear();
+    }
+  }
+}
+
 }  // namespace kin::formats

@@ -3,6 +3,9 @@
 #include <string>
 #include <string_view>
 
+#include <vector>
+
+#include "byte_sink.hpp"
 #include "kin/frame.hpp"
 
 namespace kin::formats {
@@ -11,5 +14,10 @@ namespace kin::formats {
 // Throws naming `where` when a text value is empty or holds whitespace (it could not be read
 // back as one field).
 void append_cell(std::string& out, const Column& c, std::size_t i, std::string_view where);
+
+// Appends n rows to buf, one space-separated field per column (a null column writes 0, the z
+// of a 2D frame), handing buf to out every megabyte so memory stays bounded.
+void write_rows(std::string& buf, TextOutput& out, const std::vector<const Column*>& columns, std::size_t n,
+                std::string_view where);
 
 }  // namespace kin::formats

@@ -1,0 +1,50 @@
+// Writes a synthetic sheared 2D granular trajectory (N grains, F frames, Lees-Edwards tilt
+// growing frame by frame) in LAMMPS dump form as LAMMPS writes it for 2D runs (z = 0), for
+// the reading benchmarks. Usage: bench_make_trajectory N FRAMES OUT
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "kin/formats/format.hpp"
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: bench_make_trajectory N FRAMES OUT\n");
+    return 2;
+  }
+  const std::size_t n = std::stoul(argv[1]);
+  const int frames = std::stoi(argv[2]);
+  const double length = std::sqrt(static_cast<double>(n) * 0.8);  // about 0.8 grains per d^2
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> g(0.0, 0.05);
+  auto out = kin::formats::open_writer(argv[3], kin::formats::Format::LammpsDump);
+  kin::Frame f;
+  f.resize(n);
+  for (const char* c : {"x", "y", "z", "vx", "vy", "vz", "radius", "omegaz"}) f.add_real(c);
+  auto id = f.add_integer("id");
+  auto type = f.add_integer("type");
+  const double rate = 0.01;
+  for (int k = 0; k < frames; ++k) {
+    f.step = 1000 * k;
+    f.time = 0.1 * k;
+    f.box.lengths = {length, length, 1.0};
+    f.box.lo = {0.0, 0.0, -0.5};
+    f.box.xy = std::fmod(rate * f.time * length + length / 2, length) - length / 2;
+    for (std::size_t i = 0; i < n; ++i) {
+      id[i] = static_cast<std::int64_t>(i + 1);
+      type[i] = 1;
+      const double y = u(rng) * length;
+      f.real("x")[i] = u(rng) * length + y / length * f.box.xy;
+      f.real("y")[i] = y;
+      f.real("vx")[i] = rate * (y - length / 2) + g(rng);
+      f.real("vy")[i] = g(rng);
+      f.real("radius")[i] = 0.5 * (1.0 + 0.4 * (u(rng) - 0.5));
+      f.real("omegaz")[i] = g(rng);
+    }
+    out->write(f);
+  }
+  out->close();
+  return 0;
+}
