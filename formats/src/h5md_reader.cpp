@@ -149,9 +149,12 @@ class H5mdReader : public Reader {
 
   void read_all(hid_t ds, Kind kind, hsize_t rows, void* out) {
     // First `rows` entries of a 1D dataset.
+    h5::check_readable(ds, kind, where_);
+    if (h5::dims_of(ds).size() != 1) throw Error(where_ + ": a step or time dataset is not one-dimensional");
     Handle fspace(H5Dget_space(ds), H5Sclose);
     const hsize_t start = 0;
-    H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, &start, nullptr, &rows, nullptr);
+    h5::check_status(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, &start, nullptr, &rows, nullptr), where_,
+                     "cannot select steps (corrupt file?)");
     Handle mspace(H5Screate_simple(1, &rows, nullptr), H5Sclose);
     if (rows > 0) {
       h5::check_status(H5Dread(ds, h5::memory_type(kind), mspace.get(), fspace.get(), H5P_DEFAULT, out), where_,

@@ -286,7 +286,24 @@ void Series::append(std::int64_t step, double time, const void* data, std::vecto
   rows_ = n;
 }
 
+void check_readable(hid_t dataset, Kind kind, const std::string& where) {
+  // Numbers from integer or float data, text from variable-length strings: anything else
+  // (compound, fixed-length text, odd sizes from a corrupt header) is refused here rather
+  // than handed to HDF5's converters.
+  Handle type(H5Dget_type(dataset), H5Tclose);
+  const H5T_class_t cls = H5Tget_class(type.get());
+  const std::size_t size = H5Tget_size(type.get());
+  bool ok = false;
+  if (kind == Kind::Text) {
+    ok = cls == H5T_STRING && H5Tis_variable_str(type.get()) > 0;
+  } else {
+    ok = (cls == H5T_INTEGER || cls == H5T_FLOAT) && (size == 1 || size == 2 || size == 4 || size == 8);
+  }
+  if (!ok) throw Error(where + ": a dataset holds a type kin cannot read as " + (kind == Kind::Text ? "text" : "numbers"));
+}
+
 void read_row(hid_t dataset, long long row, Kind kind, hsize_t n_first, void* out, const std::string& where) {
+  check_readable(dataset, kind, where);
   std::vector<hsize_t> dims = dims_of(dataset);
   Handle fspace(H5Dget_space(dataset), H5Sclose);
   std::vector<hsize_t> start(dims.size(), 0), count = dims;
@@ -303,7 +320,8 @@ void read_row(hid_t dataset, long long row, Kind kind, hsize_t n_first, void* ou
   }
   const hsize_t total = product(count);
   if (total == 0) return;
-  H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  check_status(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), where,
+               "cannot select from dataset (corrupt file?)");
   Handle mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose);
   check_status(H5Dread(dataset, memory_type(kind), mspace.get(), fspace.get(), H5P_DEFAULT, out), where,
                "cannot read dataset (wrong type or corrupt file)");

@@ -90,6 +90,10 @@ class Series {
   std::string where_;
 };
 
+// Throws unless the dataset's type can be read as kind (numbers: integer or float; text:
+// variable-length strings).
+void check_readable(hid_t dataset, Kind kind, const std::string& where);
+
 // Reads row `row` of a value dataset [frame, shape...] (or the whole dataset when it is
 // time-independent, row < 0) into out, converting to the requested kind.
 void read_row(hid_t dataset, long long row, Kind kind, hsize_t n_first, void* out, const std::string& where);
