@@ -1,18 +1,29 @@
 // Writes a synthetic sheared 2D granular trajectory (N grains, F frames, Lees-Edwards tilt
-// growing frame by frame) in LAMMPS dump form as LAMMPS writes it for 2D runs (z = 0), for
-// the reading benchmarks. Usage: bench_make_trajectory N FRAMES OUT
+// growing frame by frame) in LAMMPS dump form as LAMMPS writes it for 2D runs: z = 0 and
+// every real with "%g" (six significant digits, dump custom's default), for the reading
+// benchmarks. With FULL as a fourth argument, reals keep all 17 digits instead.
+// Usage: bench_make_trajectory N FRAMES OUT [FULL]
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 
 #include "kin/formats/format.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: bench_make_trajectory N FRAMES OUT\n");
+  if (argc != 4 && argc != 5) {
+    std::fprintf(stderr, "usage: bench_make_trajectory N FRAMES OUT [FULL]\n");
     return 2;
   }
+  const bool full = argc == 5;
+  // What a "%g" dump holds: the double nearest to the six-digit text.
+  auto lammps = [full](double v) {
+    if (full) return v;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::strtod(buf, nullptr);
+  };
   const std::size_t n = std::stoul(argv[1]);
   const int frames = std::stoi(argv[2]);
   const double length = std::sqrt(static_cast<double>(n) * 0.8);  // about 0.8 grains per d^2
@@ -36,12 +47,12 @@ int main(int argc, char** argv) {
       id[i] = static_cast<std::int64_t>(i + 1);
       type[i] = 1;
       const double y = u(rng) * length;
-      f.real("x")[i] = u(rng) * length + y / length * f.box.xy;
-      f.real("y")[i] = y;
-      f.real("vx")[i] = rate * (y - length / 2) + g(rng);
-      f.real("vy")[i] = g(rng);
-      f.real("radius")[i] = 0.5 * (1.0 + 0.4 * (u(rng) - 0.5));
-      f.real("omegaz")[i] = g(rng);
+      f.real("x")[i] = lammps(u(rng) * length + y / length * f.box.xy);
+      f.real("y")[i] = lammps(y);
+      f.real("vx")[i] = lammps(rate * (y - length / 2) + g(rng));
+      f.real("vy")[i] = lammps(g(rng));
+      f.real("radius")[i] = lammps(0.5 * (1.0 + 0.4 * (u(rng) - 0.5)));
+      f.real("omegaz")[i] = lammps(g(rng));
     }
     out->write(f);
   }

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <memory>
 
+#include "kin/number_format.hpp"
+
 namespace kin::formats {
 
 namespace {
@@ -59,8 +61,7 @@ void RowParser::parse(const LineReader& in, std::string_view line, std::size_t i
       case SlotKind::Real:
       case SlotKind::Half: {
         double v;
-        const auto r = std::from_chars(s, p, v);
-        if (r.ec != std::errc() || r.ptr != p || s == p) {
+        if (!parse_real(start, p, v)) {
           bad_token(in, slots_[t.slot], {start, static_cast<std::size_t>(p - start)}, "a number");
         }
         t.real[i] = t.kind == SlotKind::Half ? v * 0.5 : v;

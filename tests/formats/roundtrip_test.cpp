@@ -58,7 +58,9 @@ TEST_P(RoundTrip, LammpsExtxyzH5mdLammpsIsBitIdentical) {
     EXPECT_TRUE(test::same_but_box_ulp(back[k], from_lammps[k])) << "lammps again, frame " << k;
   }
   // Where LAMMPS's lo/hi allowed it, the dump itself comes back byte for byte.
-  if (exact) EXPECT_EQ(test::read_file(dir_.file("a.dump")), test::read_file(dir_.file("d.dump")));
+  if (exact) {
+    EXPECT_EQ(test::read_file(dir_.file("a.dump")), test::read_file(dir_.file("d.dump")));
+  }
 }
 
 TEST_P(RoundTrip, OwnFormatsRoundTripByteForByte) {

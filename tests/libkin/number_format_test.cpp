@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -38,6 +41,53 @@ TEST(NumberFormat, ParsesWholeTokensOnly) {
   EXPECT_EQ(*parse_int("-42"), -42);
   EXPECT_FALSE(parse_int("4.0").has_value());
   EXPECT_FALSE(parse_int("99999999999999999999").has_value());
+}
+
+// The reference: std::from_chars, the correctly rounded conversion.
+std::optional<double> reference(std::string_view s) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  double v = 0.0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+TEST(NumberFormat, FastPathAgreesWithFromCharsBitForBit) {
+  std::mt19937_64 rng(17);
+  auto digits = [&](int n) {
+    std::string s;
+    for (int k = 0; k < n; ++k) s += static_cast<char>('0' + rng() % 10);
+    return s;
+  };
+  int fast_shaped = 0;
+  for (int k = 0; k < 300000; ++k) {
+    std::string s;
+    if (rng() % 3 == 0) s += rng() % 2 ? "-" : "+";
+    s += digits(static_cast<int>(rng() % 12));
+    if (rng() % 2) {
+      s += '.';
+      s += digits(static_cast<int>(rng() % 12));
+    }
+    if (rng() % 3 == 0) s += std::string(rng() % 2 ? "e" : "E") + (rng() % 2 ? "-" : "") + std::to_string(rng() % 30);
+    if (rng() % 50 == 0) s += "x";
+    double got = 0.0;
+    const bool ok = parse_real(s.data(), s.data() + s.size(), got);
+    const auto want = reference(s);
+    ASSERT_EQ(ok, want.has_value()) << "'" << s << "'";
+    if (ok) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(*want)) << "'" << s << "'";
+      fast_shaped += s.size() < 14;
+    }
+  }
+  EXPECT_GT(fast_shaped, 10000);  // the fast path was exercised, not only the fallback
+  // "%g" output, what LAMMPS writes by default.
+  for (int k = 0; k < 100000; ++k) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", std::bit_cast<double>(rng() >> 2) * 1e-300);
+    double got = 0.0;
+    ASSERT_TRUE(parse_real(buf, buf + std::strlen(buf), got)) << buf;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(*reference(buf))) << buf;
+  }
 }
 
 }  // namespace
