@@ -19,7 +19,7 @@ endif()
 
 find_package(ZLIB REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(fmt REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_subdirectory(libkin)
 add_subdirectory(formats)

@@ -10,7 +10,7 @@ FUZZ_SECONDS ?= 60
 # the fuzzers (clang) and the figures (gnuplot).
 DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libhdf5-dev libfftw3-dev libgsl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev zlib1g-dev \
-  clang libclang-rt-14-dev lammps python3-ase python3-mdanalysis python3-h5py python3-numpy \
+  clang libclang-rt-14-dev libomp-dev lammps python3-ase python3-mdanalysis python3-h5py python3-numpy \
   gnuplot-nox time
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)

@@ -22,7 +22,7 @@ target_compile_features(formats PUBLIC cxx_std_20)
 target_include_directories(formats PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(formats PUBLIC kin::kin PRIVATE ZLIB::ZLIB hdf5::hdf5)
+target_link_libraries(formats PUBLIC kin::kin PRIVATE ZLIB::ZLIB hdf5::hdf5 OpenMP::OpenMP_CXX)
 target_compile_definitions(formats PRIVATE KIN_VERSION="${PROJECT_VERSION}")
 set_target_properties(formats PROPERTIES EXPORT_NAME formats OUTPUT_NAME kin_formats POSITION_INDEPENDENT_CODE ON)
 kin_set_warnings(formats)

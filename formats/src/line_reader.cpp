@@ -77,8 +77,31 @@ void LineReader::skip_lines(std::int64_t n, std::string_view what) {
   }
 }
 
-void LineReader::fail(std::string_view message) const {
-  throw Error(name_ + ":" + std::to_string(line_) + ": " + std::string(message));
+void LineReader::fail(std::string_view message) const { fail_at(line_, message); }
+
+void LineReader::fail_at(std::int64_t line, std::string_view message) const {
+  throw Error(name_ + ":" + std::to_string(line) + ": " + std::string(message));
+}
+
+std::size_t LineReader::next_batch(std::vector<std::string_view>& lines, std::size_t max, std::int64_t& first_line) {
+  lines.clear();
+  first_line = line_ + 1;
+  std::string_view line;
+  // The first line may need a refill; the rest are taken only from what the buffer holds, so
+  // that no refill moves the bytes the earlier views point into.
+  if (max == 0 || !next(line)) return 0;
+  lines.push_back(line);
+  while (lines.size() < max) {
+    const void* nl = std::memchr(buf_.data() + pos_, '\n', end_ - pos_);
+    if (nl == nullptr) break;
+    const auto at = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.data());
+    std::size_t len = at - pos_;
+    if (len > 0 && buf_[at - 1] == '\r') --len;
+    lines.emplace_back(buf_.data() + pos_, len);
+    pos_ = at + 1;
+    ++line_;
+  }
+  return lines.size();
 }
 
 std::vector<std::string_view> split_fields(std::string_view line) {

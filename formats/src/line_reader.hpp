@@ -20,13 +20,18 @@ class LineReader {
   bool next(std::string_view& line);
   // Reads the next line, or throws "name:line: expected <what>, found end of input".
   std::string_view expect(std::string_view what);
+  // Up to max complete lines, as many as the buffer holds (reading more only when it holds
+  // none); the views stay valid until the next call. Returns how many; 0 at end of input.
+  // first_line is set to the number of the first one.
+  std::size_t next_batch(std::vector<std::string_view>& lines, std::size_t max, std::int64_t& first_line);
   // Skips n lines quickly; throws like expect() when the input ends first.
   void skip_lines(std::int64_t n, std::string_view what);
 
   std::int64_t line_number() const { return line_; }
   const std::string& name() const { return name_; }
-  // Throws kin::Error "name:line: message" for the current line.
+  // Throws kin::Error "name:line: message" for the current line, or for the given one.
   [[noreturn]] void fail(std::string_view message) const;
+  [[noreturn]] void fail_at(std::int64_t line, std::string_view message) const;
 
  private:
   bool fill();  // moves the unread tail to the front and reads more; false at end of input

@@ -4,14 +4,15 @@
 #include <charconv>
 #include <memory>
 
+#include "kin/error.hpp"
 #include "kin/number_format.hpp"
 
 namespace kin::formats {
 
 namespace {
 
-[[noreturn]] void bad_token(const LineReader& in, const Slot& s, std::string_view tok, const char* want) {
-  in.fail("column '" + s.label + "': '" + std::string(tok) + "' is not " + want);
+[[noreturn]] void bad_token(const LineReader& in, std::int64_t line, const Slot& s, std::string_view tok, const char* want) {
+  in.fail_at(line, "column '" + s.label + "': '" + std::string(tok) + "' is not " + want);
 }
 
 }  // namespace
@@ -37,54 +38,87 @@ RowParser::RowParser(const std::vector<Slot>& slots, Frame& frame, std::string r
   }
 }
 
-void RowParser::parse(const LineReader& in, std::string_view line, std::size_t i) {
+void RowParser::parse(const LineReader& in, std::string_view line, std::size_t i, std::int64_t line_number) const {
   const char* p = line.data();
   const char* end = p + line.size();
   const std::size_t nf = targets_.size();
+  auto field_end = [end](const char* q) {
+    while (q < end && *q != ' ' && *q != '\t') ++q;
+    return q;
+  };
   std::size_t k = 0;
   for (;; ++k) {
     while (p < end && (*p == ' ' || *p == '\t')) ++p;
     if (p == end) break;
     const char* start = p;
-    while (p < end && *p != ' ' && *p != '\t') ++p;
-    if (k >= nf) continue;  // counted, reported below
+    if (k >= nf) {  // counted, reported below
+      p = field_end(p);
+      continue;
+    }
     const Target& t = targets_[k];
-    const char* s = *start == '+' ? start + 1 : start;  // from_chars refuses a leading '+'
+    // One pass per field: the number is parsed as the field is scanned.
     switch (t.kind) {
-      case SlotKind::Integer: {
-        const auto r = std::from_chars(s, p, t.integer[i]);
-        if (r.ec != std::errc() || r.ptr != p || s == p) {
-          bad_token(in, slots_[t.slot], {start, static_cast<std::size_t>(p - start)}, "an integer");
-        }
-        break;
-      }
       case SlotKind::Real:
       case SlotKind::Half: {
         double v;
-        if (!parse_real(start, p, v)) {
-          bad_token(in, slots_[t.slot], {start, static_cast<std::size_t>(p - start)}, "a number");
-        }
+        p = parse_real_field(start, end, v);
+        if (p == nullptr) bad_token(in, line_number, slots_[t.slot], {start, static_cast<std::size_t>(field_end(start) - start)}, "a number");
         t.real[i] = t.kind == SlotKind::Half ? v * 0.5 : v;
         break;
       }
-      case SlotKind::Text: t.text[i].assign(start, p); break;
+      case SlotKind::Integer:
+        p = parse_int_field(start, end, t.integer[i]);
+        if (p == nullptr) bad_token(in, line_number, slots_[t.slot], {start, static_cast<std::size_t>(field_end(start) - start)}, "an integer");
+        break;
+      case SlotKind::Text:
+        p = field_end(start);
+        t.text[i].assign(start, p);
+        break;
       case SlotKind::Logical: {
+        p = field_end(start);
         const std::string_view tok(start, static_cast<std::size_t>(p - start));
         if (tok == "T" || tok == "True" || tok == "true" || tok == "1") {
           t.integer[i] = 1;
         } else if (tok == "F" || tok == "False" || tok == "false" || tok == "0") {
           t.integer[i] = 0;
         } else {
-          bad_token(in, slots_[t.slot], tok, "a logical (T or F)");
+          bad_token(in, line_number, slots_[t.slot], tok, "a logical (T or F)");
         }
         break;
       }
     }
   }
   if (k != nf) {
-    in.fail(what_ + " has " + std::to_string(k) + " fields, header names " + std::to_string(nf));
+    in.fail_at(line_number, what_ + " has " + std::to_string(k) + " fields, header names " + std::to_string(nf));
   }
 }
+
+namespace {
+
+// Parses a batch of rows, in parallel when it is large enough to pay for the threads. The
+// frame comes out the same whatever the thread count; of several bad rows, the first is
+// reported.
+void parse_batch(const LineReader& in, const RowParser& rows, const std::vector<std::string_view>& batch,
+                 std::size_t first_row, std::int64_t first_line) {
+  const auto count = static_cast<std::int64_t>(batch.size());
+  std::int64_t bad = count;
+  std::string message;
+#pragma omp parallel for schedule(static) if (count >= 4096)
+  for (std::int64_t k = 0; k < count; ++k) {
+    try {
+      rows.parse(in, batch[k], first_row + static_cast<std::size_t>(k), first_line + k);
+    } catch (const Error& e) {
+#pragma omp critical(kin_row_error)
+      if (k < bad) {
+        bad = k;
+        message = e.what();
+      }
+    }
+  }
+  if (bad < count) throw Error(message);
+}
+
+}  // namespace
 
 void read_rows(LineReader& in, std::size_t n, const std::vector<Slot>& slots, Frame& frame, const std::string& row_name,
                const std::string& what) {
@@ -92,13 +126,19 @@ void read_rows(LineReader& in, std::size_t n, const std::vector<Slot>& slots, Fr
   std::size_t capacity = std::min(n, kFirst);
   frame.resize(capacity);
   auto rows = std::make_unique<RowParser>(slots, frame, row_name);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i == capacity) {
-      capacity = std::min(n, 2 * capacity);
+  std::vector<std::string_view> batch;
+  std::size_t i = 0;
+  while (i < n) {
+    std::int64_t first_line = 0;
+    const std::size_t got = in.next_batch(batch, n - i, first_line);
+    if (got == 0) in.expect(what);  // throws: the input ended inside the frame
+    if (i + got > capacity) {
+      capacity = std::min(n, std::max(2 * capacity, i + got));
       frame.resize(capacity);
       rows = std::make_unique<RowParser>(slots, frame, row_name);  // columns moved
     }
-    rows->parse(in, in.expect(what), i);
+    parse_batch(in, *rows, batch, i, first_line);
+    i += got;
   }
   if (n == 0) frame.resize(0);
 }

@@ -23,8 +23,9 @@ class RowParser {
   // Creates (or finds) every slot's column in frame, already sized. row_name names a row in
   // messages ("ATOMS line").
   RowParser(const std::vector<Slot>& slots, Frame& frame, std::string row_name);
-  // Parses row i; throws "name:line: ..." on a bad token or a wrong field count.
-  void parse(const LineReader& in, std::string_view line, std::size_t i);
+  // Parses row i from text that is line `line_number` of in; throws "name:line: ..." on a bad
+  // token or a wrong field count. Rows are independent: threads may parse different rows.
+  void parse(const LineReader& in, std::string_view line, std::size_t i, std::int64_t line_number) const;
 
  private:
   struct Target {  // small, for the inner loop

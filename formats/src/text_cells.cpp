@@ -1,5 +1,7 @@
 #include "text_cells.hpp"
 
+#include <algorithm>
+
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
 
@@ -21,21 +23,50 @@ void append_cell(std::string& out, const Column& c, std::size_t i, std::string_v
   }
 }
 
+namespace {
+
+void append_row(std::string& buf, const std::vector<const Column*>& columns, std::size_t i, std::string_view where) {
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    if (k > 0) buf += ' ';
+    if (columns[k] == nullptr) {
+      buf += '0';
+    } else {
+      append_cell(buf, *columns[k], i, where);
+    }
+  }
+  buf += '\n';
+}
+
+}  // namespace
+
 void write_rows(std::string& buf, TextOutput& out, const std::vector<const Column*>& columns, std::size_t n,
                 std::string_view where) {
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = 0; k < columns.size(); ++k) {
-      if (k > 0) buf += ' ';
-      if (columns[k] == nullptr) {
-        buf += '0';
-      } else {
-        append_cell(buf, *columns[k], i, where);
+  // Rows are formatted in chunks, in parallel, and written in order: the bytes do not depend
+  // on the thread count. Of several unwritable rows, the first chunk's error is reported.
+  constexpr std::size_t kChunk = 2048;
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<std::string> text(std::min<std::size_t>(chunks, 16));
+  for (std::size_t c0 = 0; c0 < chunks; c0 += text.size()) {
+    const auto batch = static_cast<std::int64_t>(std::min(text.size(), chunks - c0));
+    std::vector<std::string> errors(static_cast<std::size_t>(batch));
+#pragma omp parallel for schedule(static) if (batch > 1)
+    for (std::int64_t c = 0; c < batch; ++c) {
+      std::string& t = text[static_cast<std::size_t>(c)];
+      t.clear();
+      const std::size_t first = (c0 + static_cast<std::size_t>(c)) * kChunk;
+      try {
+        for (std::size_t i = first; i < std::min(n, first + kChunk); ++i) append_row(t, columns, i, where);
+      } catch (const Error& e) {
+        errors[static_cast<std::size_t>(c)] = e.what();
       }
     }
-    buf += '\n';
-    if (buf.size() > (1 << 20)) {
-      out.write(buf);
-      buf.clear();
+    for (std::int64_t c = 0; c < batch; ++c) {
+      if (!errors[static_cast<std::size_t>(c)].empty()) throw Error(errors[static_cast<std::size_t>(c)]);
+      buf += text[static_cast<std::size_t>(c)];
+      if (buf.size() > (1 << 20)) {
+        out.write(buf);
+        buf.clear();
+      }
     }
   }
 }

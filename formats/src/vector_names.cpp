@@ -2,27 +2,34 @@
 
 namespace kin::formats {
 
+namespace {
+
+// The prefix of a 3-vector's component columns (component letter appended).
+std::string component_prefix(const std::string& property) {
+  if (property == "pos" || property == "position") return "";
+  if (property == "velo" || property == "vel" || property == "velocities" || property == "velocity") return "v";
+  if (property == "forces" || property == "force") return "f";
+  if (property == "image") return "i";
+  return property;
+}
+
+}  // namespace
+
 std::vector<std::string> column_names(const std::string& property, int count) {
   if (count == 1) return {property};
-  std::string prefix = property + "[";
-  std::string suffix = "]";
-  if (count <= 3) {
-    if (property == "pos" || property == "position") {
-      prefix = "";
-    } else if (property == "velo" || property == "vel" || property == "velocities" || property == "velocity") {
-      prefix = "v";
-    } else if (property == "forces" || property == "force") {
-      prefix = "f";
-    } else if (property == "image") {
-      prefix = "i";
-    } else {
-      prefix = property;
-    }
-    suffix = "";
-  }
   std::vector<std::string> names;
   for (int k = 0; k < count; ++k) {
-    names.push_back(suffix.empty() ? prefix + "xyz"[k] : prefix + std::to_string(k + 1) + suffix);
+    std::string name;
+    if (count <= 3) {
+      name = component_prefix(property);
+      name += "xyz"[k];
+    } else {
+      name = property;
+      name += '[';
+      name += std::to_string(k + 1);
+      name += ']';
+    }
+    names.push_back(std::move(name));
   }
   return names;
 }

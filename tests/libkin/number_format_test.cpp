@@ -74,8 +74,15 @@ TEST(NumberFormat, FastPathAgreesWithFromCharsBitForBit) {
     const bool ok = parse_real(s.data(), s.data() + s.size(), got);
     const auto want = reference(s);
     ASSERT_EQ(ok, want.has_value()) << "'" << s << "'";
+    // The same field followed by a blank and more text, as in a row.
+    const std::string row = s + " 7";
+    double in_row = 0.0;
+    const char* end = parse_real_field(row.data(), row.data() + row.size(), in_row);
+    ASSERT_EQ(end != nullptr, ok) << "'" << row << "'";
     if (ok) {
       ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(*want)) << "'" << s << "'";
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(in_row), std::bit_cast<std::uint64_t>(*want)) << "'" << row << "'";
+      ASSERT_EQ(end, row.data() + s.size());
       fast_shaped += s.size() < 14;
     }
   }

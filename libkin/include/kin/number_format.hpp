@@ -15,11 +15,17 @@ void append_number(std::string& out, std::int64_t v);
 std::string format_number(double v);
 
 // Parses the whole of [first, last) as a decimal number into v; false on anything else (a
-// leading '+' is accepted, as LAMMPS and strtod do). Exact: a short decimal (at most 15
-// significant digits and a small exponent, what "%g" and most dumps hold) is converted with
+// leading '+' is accepted, as LAMMPS and strtod do). Exact: a short decimal (a mantissa
+// below 2^53 and a small exponent, what "%g" and most dumps hold) is converted with
 // one correctly rounded IEEE operation (Clinger's fast path); anything else goes through
 // std::from_chars, so the result is always the correctly rounded double.
 bool parse_real(const char* first, const char* last, double& v);
+
+// Parses the whitespace-delimited field that starts at p (no leading blanks) and ends at a
+// space, a tab or last, in one pass; returns the end of the field, or nullptr when the field
+// is not a number. Same result as parse_real on the field.
+const char* parse_real_field(const char* p, const char* last, double& v);
+const char* parse_int_field(const char* p, const char* last, std::int64_t& v);
 
 // Whole-token parses: nullopt unless every character of s is consumed.
 std::optional<double> parse_double(std::string_view s);
