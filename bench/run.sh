@@ -54,6 +54,29 @@ out=$results/read.tsv
     printf "ASE extxyz\t%s\t%s\t%s\n" "$(basename "$xyz")" "$t" "$(mb "$t" "$xyz")"
   fi
 } > "$out"
-"$build/bench/bench_read" "$dump" "$xyz" "$h5" --benchmark_min_time=2 --benchmark_out="$results/read_loop.json" \
-  --benchmark_out_format=json | tee "$results/read_loop.txt"
+# In-process read loop (Google Benchmark), on one thread and on all cores.
+for threads in 1 "$(nproc)"; do
+  OMP_NUM_THREADS=$threads "$build/bench/bench_read" "$dump" "$xyz" "$h5" --benchmark_min_time=1 \
+    --benchmark_repetitions=3 --benchmark_format=csv 2> /dev/null > "$results/read_loop_$threads.csv"
+  # name,iterations,real_time,cpu_time,time_unit,... -> what, file, best seconds of the repetitions
+  awk -F, -v t="$threads" 'NR > 1 && $1 ~ /^"read\// && $1 !~ /_(mean|median|stddev|cv)"$/ {
+      split($1, part, "/"); f = part[2]; s = $3 / 1000;
+      if (!(f in best) || s < best[f]) best[f] = s }
+    END { for (f in best) printf "kin read loop, %s thread%s\t%s\t%.4f\n", t, (t == 1 ? "" : "s"), f, best[f] }' \
+    "$results/read_loop_$threads.csv" | while IFS=$'\t' read -r what f secs; do
+      printf "%s\t%s\t%s\t%s\n" "$what" "$f" "$secs" "$(mb "$secs" "$data/$f")"
+    done >> "$out"
+done
+
+# Ratios against the baselines, from this run.
+awk -F'\t' 'NR > 3 { t[$1 "|" $2] = $3 }
+  END {
+    m = t["MDAnalysis LAMMPSDUMP|" f1]; a = t["ASE extxyz|" f2];
+    for (k in t) {
+      split(k, p, "|");
+      if (p[1] ~ /^kin/ && p[2] == f1 && m > 0) printf "MDAnalysis / (%s on the dump)\t%.1f\n", p[1], m / t[k];
+      if (p[1] ~ /^kin/ && p[2] == f2 && a > 0) printf "ASE / (%s on the extxyz)\t%.1f\n", p[1], a / t[k];
+    }
+  }' f1="$(basename "$dump")" f2="$(basename "$xyz")" "$out" | sort > "$results/ratios.tsv"
+{ echo; printf "ratio\tvalue\n"; cat "$results/ratios.tsv"; } >> "$out"
 column -t -s $'\t' "$out"
