@@ -1,7 +1,14 @@
 add_library(kin
+  src/affine.cpp
   src/box.cpp
   src/frame.cpp
+  src/grains.cpp
+  src/histogram.cpp
+  src/moments.cpp
+  src/neighbours.cpp
   src/number_format.cpp
+  src/power_law.cpp
+  src/velocity_gradient.cpp
 )
 add_library(kin::kin ALIAS kin)
 target_compile_features(kin PUBLIC cxx_std_20)
@@ -9,6 +16,7 @@ target_include_directories(kin PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(kin PROPERTIES EXPORT_NAME kin POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(kin PRIVATE Eigen3::Eigen GSL::gsl OpenMP::OpenMP_CXX)
 kin_set_warnings(kin)
 
 install(TARGETS kin EXPORT kinTargets

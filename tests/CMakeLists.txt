@@ -13,9 +13,14 @@ function(kin_unit_test name)
 endfunction()
 
 kin_unit_test(libkin_tests
+  libkin/affine_test.cpp
   libkin/box_test.cpp
   libkin/frame_test.cpp
-  libkin/number_format_test.cpp)
+  libkin/moments_test.cpp
+  libkin/neighbours_test.cpp
+  libkin/number_format_test.cpp
+  libkin/power_law_test.cpp
+  libkin/velocity_gradient_test.cpp)
 kin_unit_test(formats_tests
   formats/lammps_dump_test.cpp
   formats/extxyz_test.cpp

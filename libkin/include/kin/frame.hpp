@@ -77,7 +77,8 @@ class Frame {
   std::optional<std::size_t> index_of(std::string_view name) const;
 
   // Adds a column of the given type (sized n) at its stable place, or returns the existing one
-  // if it has that type; throws if it exists with another type.
+  // if it has that type; throws if it exists with another type. Adding or removing a column
+  // leaves the other columns' data where it is: views into them stay valid (resize() does not).
   Column& add(std::string_view name, ColumnType type);
   std::span<double> add_real(std::string_view name);
   std::span<std::int64_t> add_integer(std::string_view name);

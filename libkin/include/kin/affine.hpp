@@ -1,0 +1,18 @@
+#pragma once
+// The affine (mean) flow of plane shear and the velocity fluctuations about it.
+//   u_x(y) = u0 + shear_rate * (y - y_c),  y_c the box centre, u0 the frame's mean vx;
+//   dvx = vx - u_x(y),  dvy = vy - <vy>  (3D: dvz = vz - <vz>).
+#include <optional>
+
+#include "kin/frame.hpp"
+
+namespace kin {
+
+// Least-squares slope of vx against y over the frame's grains (the shear rate a user would
+// fit by hand). Throws kin::Error when y has no spread.
+double fit_shear_rate(const Frame& frame);
+
+// Adds dvx, dvy (and dvz in 3D) to the frame for the given shear rate.
+void add_nonaffine_velocities(Frame& frame, double shear_rate);
+
+}  // namespace kin

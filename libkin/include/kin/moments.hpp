@@ -1,0 +1,38 @@
+#pragma once
+// Streaming, mergeable moments: count, mean, variance, skewness and Pearson kurtosis (3 for
+// a normal distribution, 6 for a Laplace one). Partial results from chunks, threads or files
+// merge exactly as one pass over all of them would give (Pebay's update formulas, Sandia
+// report SAND2008-6212). NaN values are counted apart and left out.
+#include <cstdint>
+#include <limits>
+#include <span>
+
+namespace kin {
+
+class Moments {
+ public:
+  void add(double x);
+  void add(std::span<const double> xs);
+  void merge(const Moments& other);
+  void reset() { *this = Moments(); }
+
+  std::int64_t count() const { return n_; }
+  std::int64_t nan_count() const { return nan_; }
+  double mean() const { return n_ > 0 ? mean_ : std::numeric_limits<double>::quiet_NaN(); }
+  // Variance with ddof degrees of freedom removed (0: population, 1: sample).
+  double variance(int ddof = 0) const;
+  double stddev(int ddof = 0) const;
+  double skewness() const;  // sqrt(n) M3 / M2^1.5
+  double kurtosis() const;  // Pearson: n M4 / M2^2
+  double min() const { return min_; }
+  double max() const { return max_; }
+
+ private:
+  std::int64_t n_ = 0;
+  std::int64_t nan_ = 0;
+  double mean_ = 0.0, m2_ = 0.0, m3_ = 0.0, m4_ = 0.0;
+  double min_ = std::numeric_limits<double>::infinity();
+  double max_ = -std::numeric_limits<double>::infinity();
+};
+
+}  // namespace kin

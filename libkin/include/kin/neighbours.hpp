@@ -1,0 +1,32 @@
+#pragma once
+// Neighbour search: every pair of particles closer than a cutoff, across periodic and
+// Lees-Edwards images (any tilt), 2D or 3D, with a cell list in the box's own (fractional)
+// coordinates: O(N) per frame.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "kin/box.hpp"
+
+namespace kin {
+
+struct NeighbourPair {
+  std::uint32_t i;
+  std::uint32_t j;  // i < j
+  Vec3 dr;          // r_j - r_i, j taken at the image that is within the cutoff
+  // j's image is displaced by image_b box vectors b (the Lees-Edwards direction): it moves
+  // at v_j + image_b * box.shear_velocity() in x.
+  int image_b;
+};
+
+// All pairs with |dr| < cutoff. Positions may lie outside the primary cell (they are
+// wrapped here, and the wrapping is accounted for in dr and image_b). z is ignored in 2D (an
+// empty span is fine). Throws kin::Error when the cutoff exceeds half the box's perpendicular
+// width along a periodic axis (a pair would then have several images in range).
+std::vector<NeighbourPair> find_pairs(const Box& box, int dim, std::span<const double> x, std::span<const double> y,
+                                      std::span<const double> z, double cutoff);
+
+// The image velocity of a pair: what to add to v_j - v_i in x.
+inline double image_velocity(const Box& box, const NeighbourPair& p) { return p.image_b * box.shear_velocity(); }
+
+}  // namespace kin

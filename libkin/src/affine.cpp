@@ -1,0 +1,47 @@
+#include "kin/affine.hpp"
+
+#include <cmath>
+
+#include "kin/error.hpp"
+
+namespace kin {
+
+namespace {
+double mean(std::span<const double> v) {
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+}  // namespace
+
+double fit_shear_rate(const Frame& frame) {
+  const auto y = frame.real("y");
+  const auto vx = frame.real("vx");
+  const double ym = mean(y), vm = mean(vx);
+  double syy = 0.0, syv = 0.0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    syy += (y[i] - ym) * (y[i] - ym);
+    syv += (y[i] - ym) * (vx[i] - vm);
+  }
+  if (!(syy > 0.0)) throw Error("cannot fit a shear rate: the grains' y has no spread");
+  return syv / syy;
+}
+
+void add_nonaffine_velocities(Frame& frame, double shear_rate) {
+  const std::size_t n = frame.size();
+  const double yc = frame.box.centre()[1];
+  const auto vx = frame.real("vx");
+  const auto y = frame.real("y");
+  const double u0 = mean(vx);
+  auto dvx = frame.add_real("dvx");
+  for (std::size_t i = 0; i < n; ++i) dvx[i] = vx[i] - (u0 + shear_rate * (y[i] - yc));
+  const char* names[2][2] = {{"vy", "dvy"}, {"vz", "dvz"}};
+  for (int k = 0; k + 1 < frame.dim; ++k) {
+    const auto v = frame.real(names[k][0]);
+    const double m = mean(v);
+    auto d = frame.add_real(names[k][1]);
+    for (std::size_t i = 0; i < n; ++i) d[i] = v[i] - m;
+  }
+}
+
+}  // namespace kin

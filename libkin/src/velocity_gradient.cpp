@@ -1,0 +1,158 @@
+#include "kin/velocity_gradient.hpp"
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "kin/error.hpp"
+#include "kin/grains.hpp"
+#include "kin/neighbours.hpp"
+
+namespace kin {
+
+namespace {
+
+constexpr const char* kAxes = "xyz";
+
+// For each grain, the pairs it belongs to (CSR), so that each grain's sums run in a fixed
+// order whatever the thread count.
+struct Adjacency {
+  std::vector<std::uint32_t> start, pair;
+};
+
+Adjacency adjacency(std::size_t n, const std::vector<NeighbourPair>& pairs) {
+  Adjacency a;
+  a.start.assign(n + 1, 0);
+  for (const auto& p : pairs) {
+    ++a.start[p.i + 1];
+    ++a.start[p.j + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) a.start[i + 1] += a.start[i];
+  a.pair.resize(a.start[n]);
+  std::vector<std::uint32_t> fill(a.start.begin(), a.start.end() - 1);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    a.pair[fill[pairs[k].i]++] = static_cast<std::uint32_t>(k);
+    a.pair[fill[pairs[k].j]++] = static_cast<std::uint32_t>(k);
+  }
+  return a;
+}
+
+template <int D>
+void gradients(Frame& frame, const std::vector<NeighbourPair>& pairs, const VelocityGradientOptions& o,
+               VelocityGradientCounts& counts) {
+  using Matrix = Eigen::Matrix<double, D, D>;
+  const std::size_t n = frame.size();
+  const Adjacency adj = adjacency(n, pairs);
+  const char* velocity[3] = {"vx", "vy", "vz"};
+  std::array<std::span<const double>, 3> v;
+  for (int a = 0; a < D; ++a) v[a] = frame.real(velocity[a]);
+  const double image_vx = frame.box.shear_velocity();
+
+  std::vector<Matrix> L(n);
+  std::vector<std::int64_t> count(n);
+  std::size_t too_few = 0, singular = 0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+#pragma omp parallel for schedule(static) reduction(+ : too_few, singular)
+  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    Matrix R = Matrix::Zero(), V = Matrix::Zero();
+    // r (x) r and v (x) r do not change when both vectors flip, so a pair adds the same to
+    // both of its grains.
+    for (std::uint32_t k = adj.start[i]; k < adj.start[i + 1]; ++k) {
+      const NeighbourPair& p = pairs[adj.pair[k]];
+      Eigen::Matrix<double, D, 1> r, dv;
+      for (int a = 0; a < D; ++a) {
+        r[a] = p.dr[a];
+        dv[a] = v[a][p.j] - v[a][p.i];
+      }
+      dv[0] += p.image_b * image_vx;
+      R.noalias() += r * r.transpose();
+      V.noalias() += dv * r.transpose();
+    }
+    const auto m = static_cast<std::int64_t>(adj.start[i + 1] - adj.start[i]);
+    count[i] = m;
+    if (m < o.min_neighbours) {
+      L[i].setConstant(nan);
+      ++too_few;
+      continue;
+    }
+    const Eigen::SelfAdjointEigenSolver<Matrix> eig(R, Eigen::EigenvaluesOnly);
+    const auto& lambda = eig.eigenvalues();  // ascending
+    if (!(lambda[0] > o.min_eigen_ratio * lambda[D - 1])) {
+      L[i].setConstant(nan);
+      ++singular;
+      continue;
+    }
+    L[i] = V * R.inverse();  // L = (sum v r^T)(sum r r^T)^-1 = F^T of eq. (4)
+  }
+  counts.too_few_neighbours = too_few;
+  counts.near_singular = singular;
+
+  // Columns.
+  for (int a = 0; a < D; ++a) {
+    for (int b = 0; b < D; ++b) {
+      auto col = frame.add_real(std::string("L") + kAxes[a] + kAxes[b]);
+      for (std::size_t i = 0; i < n; ++i) col[i] = L[i](a, b);
+    }
+  }
+  auto eps_s = frame.add_real("eps_s");
+  auto w = frame.add_real("w");
+  auto eps_v = frame.add_real("eps_v");
+  for (std::size_t i = 0; i < n; ++i) {
+    eps_s[i] = 0.5 * (L[i](0, 1) + L[i](1, 0));
+    w[i] = 0.5 * (L[i](0, 1) - L[i](1, 0));
+    eps_v[i] = L[i].trace();
+  }
+  if constexpr (D == 3) {
+    for (int a = 0; a < 3; ++a) {
+      for (int b = a; b < 3; ++b) {
+        auto d = frame.add_real(std::string("D") + kAxes[a] + kAxes[b]);
+        for (std::size_t i = 0; i < n; ++i) d[i] = 0.5 * (L[i](a, b) + L[i](b, a));
+      }
+    }
+    for (int a = 0; a < 3; ++a) {
+      for (int b = a + 1; b < 3; ++b) {
+        auto ws = frame.add_real(std::string("W") + kAxes[a] + kAxes[b]);
+        for (std::size_t i = 0; i < n; ++i) ws[i] = 0.5 * (L[i](a, b) - L[i](b, a));
+      }
+    }
+  }
+  auto neighbours = frame.add_integer("neighbours");
+  for (std::size_t i = 0; i < n; ++i) neighbours[i] = count[i];
+}
+
+}  // namespace
+
+VelocityGradient::VelocityGradient(VelocityGradientOptions options) : options_(options) {
+  if (options_.min_neighbours < 1) throw Error("min_neighbours must be at least 1");
+  if (!(options_.min_eigen_ratio >= 0.0 && options_.min_eigen_ratio < 1.0)) {
+    throw Error("min_eigen_ratio must be in [0, 1)");
+  }
+  if (options_.cutoff < 0.0) throw Error("the neighbour cutoff must be positive");
+}
+
+VelocityGradientCounts VelocityGradient::apply(Frame& frame) const {
+  VelocityGradientCounts counts;
+  counts.grains = frame.size();
+  double cutoff = options_.cutoff;
+  if (cutoff == 0.0) {
+    const auto d = mean_diameter(frame);
+    if (!d) throw Error("the frame has no radius column nor mean_diameter metadata: give the cutoff or the diameter");
+    cutoff = 2.0 * *d;
+  }
+  counts.cutoff = cutoff;
+  const auto z = frame.dim == 3 ? frame.real("z") : std::span<const double>();
+  const auto pairs = find_pairs(frame.box, frame.dim, frame.real("x"), frame.real("y"), z, cutoff);
+  if (frame.dim == 2) {
+    gradients<2>(frame, pairs, options_, counts);
+  } else {
+    gradients<3>(frame, pairs, options_, counts);
+  }
+  return counts;
+}
+
+}  // namespace kin
