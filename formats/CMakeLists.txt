@@ -14,6 +14,7 @@ add_library(formats
   src/line_reader.cpp
   src/open.cpp
   src/row_parser.cpp
+  src/table_reader.cpp
   src/text_cells.cpp
   src/vector_names.cpp
 )

@@ -29,9 +29,15 @@ kin_unit_test(formats_tests
   formats/bad_input_test.cpp
   formats/stream_test.cpp)
 
-# End-to-end tests of the tools: shell scripts given the build's tool folder.
+# End-to-end tests of the tools: shell scripts given the build's tool folder, and pipelines
+# checked against the library.
 set(KIN_TOOLS_DIR $<TARGET_FILE_DIR:kin-convert>)
-foreach(script kin_convert_test kin_info_test)
+add_executable(tools_pipeline_tests tools/pipeline_test.cpp)
+target_link_libraries(tools_pipeline_tests PRIVATE kin::kin kin::formats kin_test_support GTest::gtest_main)
+target_compile_definitions(tools_pipeline_tests PRIVATE KIN_TOOLS_DIR="${KIN_TOOLS_DIR}")
+add_dependencies(tools_pipeline_tests kin-convert kin-nonaffine kin-gradient kin-pdf)
+gtest_discover_tests(tools_pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tools)
+foreach(script kin_convert_test kin_info_test kinematics_test)
   add_test(NAME tools.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/${script}.sh ${KIN_TOOLS_DIR})
   set_tests_properties(tools.${script} PROPERTIES LABELS tools SKIP_RETURN_CODE 77)
 endforeach()

@@ -1,6 +1,7 @@
-add_library(kin_tools_common STATIC common/cli.cpp)
+add_library(kin_tools_common STATIC common/cli.cpp common/frames.cpp common/table.cpp common/units.cpp)
 target_include_directories(kin_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kin_tools_common PUBLIC kin::kin CLI11::CLI11)
+target_link_libraries(kin_tools_common PUBLIC kin::kin kin::formats CLI11::CLI11)
+target_compile_definitions(kin_tools_common PRIVATE KIN_VERSION="${PROJECT_VERSION}")
 kin_set_warnings(kin_tools_common)
 
 # One executable per tool: tools/kin-<verb>.cpp.
@@ -13,3 +14,8 @@ endfunction()
 
 kin_tool(kin-info)
 kin_tool(kin-convert)
+kin_tool(kin-nonaffine)
+kin_tool(kin-gradient)
+kin_tool(kin-pairs)
+kin_tool(kin-pdf)
+kin_tool(kin-fit)

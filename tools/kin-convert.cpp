@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
                "is written whole or not at all. LAMMPS dumps keep no metadata but the units and time.",
                "kin-convert"};
   std::string input, output = "-", to;
-  std::vector<std::string> columns;
+  std::string columns;
   kin::tools::FrameSelection frames;
   kin::tools::Verbosity verbosity;
   app.add_option("input", input, "Input trajectory ('-' for stdin)")->required();
@@ -21,8 +21,7 @@ int main(int argc, char** argv) {
   app.add_option("--to", to, "Output format: lammps, extxyz or h5md")
       ->check(CLI::IsMember({"lammps", "dump", "lammpstrj", "extxyz", "xyz", "h5md", "h5", "hdf5"}));
   app.add_option("--columns", columns, "Keep only these columns (comma-separated), in kin's names "
-                                       "(id type x y z vx vy vz radius omegaz ...)")
-      ->delimiter(',');
+                                       "(id type x y z vx vy vz radius omegaz ...)");
   kin::tools::add_frames_option(app, frames);
   kin::tools::add_verbosity(app, verbosity);
 
@@ -55,7 +54,7 @@ int main(int argc, char** argv) {
         continue;
       }
       if (!reader->next(frame)) break;
-      if (!columns.empty()) frame.select(columns);
+      if (!columns.empty()) frame.select(kin::tools::split_list(columns));
       writer->write(frame);
       ++written;
       progress.update("frame " + std::to_string(index) + ", " + std::to_string(written) + " written");

@@ -40,8 +40,9 @@ struct TextSniffer {
   std::function<std::unique_ptr<Reader>(std::unique_ptr<LineReader>, bool)> make;
 };
 
-const std::array<TextSniffer, 2>& text_sniffers() {
-  static const std::array<TextSniffer, 2> table = {{
+const std::array<TextSniffer, 3>& text_sniffers() {
+  static const std::array<TextSniffer, 3> table = {{
+      {Format::Table, [](std::string_view l) { return !l.empty() && l.front() == '#'; }, make_table_reader},
       {Format::LammpsDump, [](std::string_view l) { return l.substr(0, 5) == "ITEM:"; }, make_lammps_dump_reader},
       {Format::ExtXyz,
        [](std::string_view l) {
@@ -65,7 +66,7 @@ std::unique_ptr<Reader> open_text(std::unique_ptr<ByteSource> source, const std:
     auto in = std::make_unique<LineReader>(std::make_unique<PrefixedSource>(std::move(head), std::move(source)), name);
     return s.make(std::move(in), gz);
   }
-  throw Error(name + ": unknown format (not a LAMMPS dump, extended XYZ or H5MD file)");
+  throw Error(name + ": unknown format (not a LAMMPS dump, extended XYZ, H5MD file or '#'-headed table)");
 }
 
 std::unique_ptr<Reader> open_source(std::unique_ptr<ByteSource> source, const std::string& name,
@@ -88,6 +89,7 @@ std::string_view to_string(Format format) {
     case Format::LammpsDump: return "lammps";
     case Format::ExtXyz: return "extxyz";
     case Format::H5md: return "h5md";
+    case Format::Table: return "table";
   }
   return "?";
 }
@@ -139,6 +141,7 @@ std::unique_ptr<Writer> open_writer(const std::string& path, Format format) {
     case Format::H5md:
       if (ends_with(path, ".gz")) throw Error(path + ": H5MD compresses its own datasets; drop the .gz");
       return make_h5md_writer(path);
+    case Format::Table: throw Error("tables are written by the analysis tools, not as a trajectory format");
   }
   throw Error("unknown output format");
 }

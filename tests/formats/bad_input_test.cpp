@@ -25,7 +25,7 @@ TEST(BadInput, EmptyFile) { EXPECT_EQ(read_error(""), "bad.dump: empty input"); 
 
 TEST(BadInput, UnknownFormat) {
   EXPECT_EQ(read_error("hello world\n", "x.txt"),
-            "x.txt: unknown format (not a LAMMPS dump, extended XYZ or H5MD file)");
+            "x.txt: unknown format (not a LAMMPS dump, extended XYZ, H5MD file or '#'-headed table)");
 }
 
 TEST(BadInput, TruncatedLastFrameIsAnErrorNotAShorterTrajectory) {

@@ -50,6 +50,17 @@ TEST(Frame, WrongTypeOrMissingColumnThrowsNamingIt) {
   EXPECT_THROW(f.add("id", ColumnType::Real), Error);
 }
 
+TEST(Frame, ViewsStayValidWhenColumnsAreAddedOrRemoved) {
+  Frame f;
+  f.resize(3);
+  auto vx = f.add_real("vx");
+  vx[2] = 7.0;
+  for (const char* c : {"x", "y", "id", "dvx", "eps_s", "w", "radius", "type", "omegaz"}) f.add_real(c == std::string("id") || c == std::string("type") ? "k_" + std::string(c) : c);
+  f.remove("y");
+  EXPECT_EQ(vx.data(), f.real("vx").data());
+  EXPECT_EQ(vx[2], 7.0);
+}
+
 TEST(Frame, SelectKeepsNamedColumnsInStableOrder) {
   Frame f;
   f.resize(2);

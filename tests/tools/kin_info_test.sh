@@ -37,6 +37,6 @@ grep -q '^format: extxyz (gzip)$' "$work/out" && pass || fail "gzip not reported
 echo garbage > bad.txt
 expect_status 1 "$TOOLS/kin-info" a.xyz bad.txt a.bin
 grep -c '^frames: 2$' "$work/out" | grep -q 2 && pass || fail "kin-info stopped at the bad file"
-expect_stderr "kin-info: error: bad.txt: unknown format (not a LAMMPS dump, extended XYZ or H5MD file)"
+expect_stderr "kin-info: error: bad.txt: unknown format (not a LAMMPS dump, extended XYZ, H5MD file or '#'-headed table)"
 expect_status 0 "$TOOLS/kin-info" --help
 finish

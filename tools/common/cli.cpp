@@ -44,6 +44,11 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) 
   int status = 0;
   try {
     status = body();
+  } catch (const UsageShown&) {
+    status = kExitUsage;
+  } catch (const CLI::Error& e) {
+    error(e.what());
+    status = kExitUsage;
   } catch (const kin::Error& e) {
     error(e.what());
     status = kExitData;
@@ -110,6 +115,21 @@ void add_frames_option(CLI::App& app, FrameSelection& selection) {
          "Frames to use, FIRST:LAST:STEP counted from 0, LAST excluded (like a Python slice): "
          "'::10' every tenth, '5:' from the sixth, '3' the fourth only")
       ->type_name("SLICE");
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  for (const char c : text) {
+    if (c == ',') {
+      if (!item.empty()) out.push_back(item);
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 bool stdin_is_terminal_input(const std::string& input) { return input == "-" && ::isatty(0); }

@@ -47,6 +47,13 @@ struct FrameSelection {
 FrameSelection parse_frame_selection(const std::string& text);  // throws CLI::ValidationError
 void add_frames_option(CLI::App& app, FrameSelection& selection);
 
+// "a,b,c" -> {a, b, c}: list options are one argument, so that they never swallow the inputs
+// that follow them on the command line.
+std::vector<std::string> split_list(const std::string& text);
+
+// Thrown by a tool's body after it printed its usage (stdin is a terminal): exit status 2.
+struct UsageShown {};
+
 // True when the input is stdin ("-") attached to a terminal: print usage instead of waiting.
 bool stdin_is_terminal_input(const std::string& input);
 

@@ -11,9 +11,11 @@
 
 namespace kin::formats {
 
-enum class Format { LammpsDump, ExtXyz, H5md };
+// Table: a TSV result table ('#' header lines, a line of names, rows), read only, as frames
+// of real columns holding its rows, so that the statistics tools read tables and streams alike.
+enum class Format { LammpsDump, ExtXyz, H5md, Table };
 
-std::string_view to_string(Format format);  // "lammps", "extxyz", "h5md"
+std::string_view to_string(Format format);  // "lammps", "extxyz", "h5md", "table"
 // Accepts the names above and common aliases (dump, lammpstrj, xyz, h5, hdf5).
 std::optional<Format> parse_format(std::string_view name);
 // The format a file name implies by its extension (".gz" looked through), if any.

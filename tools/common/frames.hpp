@@ -1,0 +1,50 @@
+#pragma once
+// The frame loop shared by the tools: inputs (default "-"), --frames selection, an optional
+// frame stream out (-o, default stdout as extended XYZ), and the physical options several
+// tools take (--diameter, --gdot).
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/cli.hpp"
+#include "kin/formats/format.hpp"
+
+namespace kin::tools {
+
+struct FrameInput {
+  std::vector<std::string> paths{"-"};
+  FrameSelection frames;
+};
+void add_frame_input(CLI::App& app, FrameInput& input);
+
+// Calls fn for each selected frame of every input, in order, with its index in its file.
+// Prints usage instead of waiting on a terminal; an input without a single frame is an error.
+void for_each_frame(const CLI::App& app, const FrameInput& input, const std::function<void(Frame&, std::int64_t)>& fn);
+bool index_selection(const FrameSelection& s);  // whether --frames narrows anything
+
+// A filter tool: read frames, let fn add columns, write them on (extended XYZ to stdout by
+// default, or -o FILE in the format its extension says).
+struct FrameOutput {
+  std::string path = "-";
+};
+void add_frame_output(CLI::App& app, FrameOutput& output);
+void filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
+                   const std::function<void(Frame&)>& fn);
+
+// --gdot VALUE|auto: the shear rate, else the frame's Lees-Edwards shear rate. Sets the box's
+// shear rate to the one used and says once on stderr where it came from. Throws when none is
+// known and the box is tilted or required is set.
+struct ShearRateOption {
+  std::string value;  // "", a number, or "auto"
+  bool said = false;
+};
+void add_shear_rate_option(CLI::App& app, ShearRateOption& option);
+double resolve_shear_rate(Frame& frame, ShearRateOption& option, bool required);
+
+// --diameter D: the mean grain diameter when the frame has no radius column nor
+// mean_diameter metadata. Returns the one to use; throws naming the options when unknown.
+double resolve_diameter(const Frame& frame, std::optional<double> option);
+
+}  // namespace kin::tools

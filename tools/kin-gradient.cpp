@@ -1,0 +1,50 @@
+// kin-gradient: the per-grain velocity gradient of the paper's eq. (4) and its parts.
+#include <string>
+
+#include "common/cli.hpp"
+#include "common/frames.hpp"
+#include "kin/velocity_gradient.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Add each grain's velocity gradient L(a,b) = dv_a/dx_b, by least squares over its neighbours "
+               "closer than the cutoff (eq. 4 of Shekari et al. 2023), as columns Lxx Lxy Lyx Lyy (3D: all "
+               "nine, and the symmetric D.. and antisymmetric W.. parts), eps_s = (Lxy+Lyx)/2, "
+               "w = (Lxy-Lyx)/2, eps_v = trace, and the neighbour count. Relative velocities include the "
+               "Lees-Edwards image velocity (shear rate from --gdot or the frames). A grain gets NaN, counted "
+               "on stderr, with fewer than --min-neighbours neighbours or when the sum of r r^T over its "
+               "neighbours is near singular: smallest eigenvalue below --min-eigen-ratio times the largest "
+               "(collinear neighbours).",
+               "kin-gradient"};
+  kin::tools::FrameInput input;
+  kin::tools::FrameOutput output;
+  kin::tools::ShearRateOption gdot;
+  kin::tools::Verbosity verbosity;
+  kin::VelocityGradientOptions options;
+  std::optional<double> diameter;
+  kin::tools::add_frame_input(app, input);
+  kin::tools::add_frame_output(app, output);
+  kin::tools::add_shear_rate_option(app, gdot);
+  app.add_option("--cutoff", options.cutoff, "Neighbour distance (default: 2 d, d the mean diameter)");
+  app.add_option("--diameter", diameter, "Mean grain diameter d (default: from the radius column or metadata)");
+  app.add_option("--min-neighbours", options.min_neighbours, "Fewest neighbours for a gradient")->capture_default_str();
+  app.add_option("--min-eigen-ratio", options.min_eigen_ratio,
+                 "Smallest/largest eigenvalue of sum r r^T below which a grain gets NaN")
+      ->capture_default_str();
+  kin::tools::add_verbosity(app, verbosity);
+  return kin::tools::run(app, argc, argv, [&] {
+    const kin::VelocityGradientOptions given = options;
+    std::size_t grains = 0, too_few = 0, singular = 0;
+    kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) {
+      kin::tools::resolve_shear_rate(frame, gdot, false);
+      kin::VelocityGradientOptions o = given;
+      if (o.cutoff == 0.0) o.cutoff = 2.0 * kin::tools::resolve_diameter(frame, diameter);
+      const auto counts = kin::VelocityGradient(o).apply(frame);
+      grains += counts.grains;
+      too_few += counts.too_few_neighbours;
+      singular += counts.near_singular;
+    });
+    kin::tools::info("grains " + std::to_string(grains) + ", NaN: " + std::to_string(too_few) +
+                     " with too few neighbours, " + std::to_string(singular) + " near singular");
+    return 0;
+  });
+}

@@ -1,0 +1,60 @@
+// kin-pairs: a TSV of neighbour pairs per frame with their separation and relative velocity.
+#include <string>
+
+#include "common/cli.hpp"
+#include "common/frames.hpp"
+#include "common/table.hpp"
+#include "kin/grains.hpp"
+#include "kin/neighbours.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Write every pair of neighbours (centre distance below the cutoff, 2 d by default) of each "
+               "frame as a TSV row: frame, i, j (ids when the frames have them, else indices from 0), the "
+               "separation r^ij = r_j - r_i (rx ry [rz] r) and the relative velocity v^ij = v_j - v_i "
+               "(dvx dvy [dvz]) with the Lees-Edwards image velocity (shear rate from --gdot or the frames). "
+               "Each pair once, i < j in index order.",
+               "kin-pairs"};
+  kin::tools::FrameInput input;
+  kin::tools::ShearRateOption gdot;
+  kin::tools::Verbosity verbosity;
+  double cutoff = 0.0;
+  std::optional<double> diameter;
+  kin::tools::add_frame_input(app, input);
+  kin::tools::add_shear_rate_option(app, gdot);
+  app.add_option("--cutoff", cutoff, "Neighbour distance (default: 2 d)");
+  app.add_option("--diameter", diameter, "Mean grain diameter d (default: from the radius column or metadata)");
+  kin::tools::add_verbosity(app, verbosity);
+  return kin::tools::run(app, argc, argv, [&] {
+    kin::tools::TableWriter table("kin-pairs");
+    bool started = false;
+    kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t index) {
+      kin::tools::resolve_shear_rate(frame, gdot, false);
+      const double d = kin::tools::resolve_diameter(frame, diameter);
+      const double cut = cutoff > 0.0 ? cutoff : 2.0 * d;
+      const bool three = frame.dim == 3;
+      if (!started) {
+        table.meta("cutoff", cut);
+        table.meta("mean_diameter", d);
+        for (const char* key : {"density", "pressure", "inertial_number"}) {
+          if (const auto* v = frame.meta.find(key)) table.meta(key, *v);
+        }
+        table.columns(three ? std::vector<std::string>{"frame", "i", "j", "rx", "ry", "rz", "r", "dvx", "dvy", "dvz"}
+                            : std::vector<std::string>{"frame", "i", "j", "rx", "ry", "r", "dvx", "dvy"});
+        started = true;
+      }
+      const auto z = three ? frame.real("z") : std::span<const double>();
+      const auto pairs = kin::find_pairs(frame.box, frame.dim, frame.real("x"), frame.real("y"), z, cut);
+      const bool ids = frame.has("id");
+      const auto id = ids ? frame.integer("id") : std::span<const std::int64_t>();
+      for (const auto& p : pairs) {
+        const kin::Vec3 dv = kin::pair_velocity(frame, p);
+        table.cell(index).cell(ids ? id[p.i] : std::int64_t{p.i}).cell(ids ? id[p.j] : std::int64_t{p.j});
+        for (int a = 0; a < frame.dim; ++a) table.cell(p.dr[a]);
+        table.cell(std::sqrt(p.dr[0] * p.dr[0] + p.dr[1] * p.dr[1] + p.dr[2] * p.dr[2]));
+        for (int a = 0; a < frame.dim; ++a) table.cell(dv[a]);
+        table.end_row();
+      }
+    });
+    return 0;
+  });
+}

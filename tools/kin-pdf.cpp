@@ -1,0 +1,131 @@
+// kin-pdf: PDFs and moments of columns of frame streams or TSV tables.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "common/cli.hpp"
+#include "common/frames.hpp"
+#include "common/table.hpp"
+#include "common/units.hpp"
+#include "kin/error.hpp"
+#include "kin/histogram.hpp"
+#include "kin/moments.hpp"
+#include "kin/number_format.hpp"
+
+namespace {
+
+struct Column {
+  std::string name;
+  kin::Moments moments;
+  std::vector<double> values;  // kept only when the range is automatic
+  std::optional<kin::Histogram> histogram;
+};
+
+std::pair<double, double> parse_range(const std::string& text) {
+  const auto colon = text.find(':');
+  const auto lo = kin::parse_double(text.substr(0, colon));
+  const auto hi = colon == std::string::npos ? std::nullopt : kin::parse_double(text.substr(colon + 1));
+  if (!lo || !hi || !(*lo < *hi)) throw CLI::ValidationError("--range", "expected LO:HI with LO < HI, got '" + text + "'");
+  return {*lo, *hi};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Histogram PDFs of columns, with their count, NaN count, mean, standard deviation (ddof 0), "
+               "skewness and Pearson kurtosis (normal = 3) in the '#' header as <column>.<stat>=value. Reads "
+               "frame streams and TSV tables (kin-pairs ... | kin-pdf -c dvy). Output: one row per bin, "
+               "columns: column, x (bin centre), pdf, count, and with --fits the normal and Laplace "
+               "(exponential) densities of the same mean and standard deviation, as in the paper's Fig. 2. "
+               "Without --range, the range is each column's [min, max] and the values are held in memory.",
+               "kin-pdf"};
+  kin::tools::FrameInput input;
+  kin::tools::UnitOptions units;
+  kin::tools::Verbosity verbosity;
+  std::string column_list;
+  int bins = 100;
+  std::string range;
+  bool fits = false;
+  kin::tools::add_frame_input(app, input);
+  app.add_option("-c,--columns", column_list, "Columns to histogram (comma-separated)")->required();
+  app.add_option("--bins", bins, "Number of bins")->capture_default_str()->check(CLI::Range(1, 1 << 24));
+  app.add_option("--range", range, "Histogram range LO:HI for every column (default: each column's min:max)");
+  app.add_flag("--fits", fits, "Add the normal and Laplace densities of the same mean and standard deviation");
+  kin::tools::add_unit_options(app, units);
+  kin::tools::add_verbosity(app, verbosity);
+  return kin::tools::run(app, argc, argv, [&] {
+    std::optional<std::pair<double, double>> fixed;
+    if (!range.empty()) fixed = parse_range(range);
+    std::vector<Column> columns;
+    for (const auto& n : kin::tools::split_list(column_list)) columns.push_back({n, {}, {}, {}});
+    if (fixed) {
+      for (auto& c : columns) c.histogram.emplace(fixed->first, fixed->second, bins);
+    }
+    std::int64_t frames = 0;
+    kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) {
+      ++frames;
+      for (auto& c : columns) {
+        if (!frame.has(c.name)) throw kin::Error("no column '" + c.name + "' in " + (input.paths.size() == 1 ? input.paths[0] : "the input"));
+        const double factor = kin::tools::unit_factor(units, frame, c.name);
+        const auto& col = frame.column(c.name);
+        for (std::size_t i = 0; i < frame.size(); ++i) {
+          const double v = factor * (col.type() == kin::ColumnType::Integer ? static_cast<double>(std::get<0>(col.data)[i])
+                                                                             : frame.real(c.name)[i]);
+          c.moments.add(v);
+          if (c.histogram) {
+            c.histogram->add(v);
+          } else if (!std::isnan(v)) {
+            c.values.push_back(v);
+          }
+        }
+      }
+    });
+    kin::tools::TableWriter table("kin-pdf");
+    table.meta("inputs", input.paths.size() == 1 ? input.paths[0] : std::to_string(input.paths.size()) + " files");
+    table.meta("frames", frames);
+    table.meta("units", units.system);
+    table.meta("bins", static_cast<std::int64_t>(bins));
+    table.meta("ddof", std::int64_t{0});
+    for (auto& c : columns) {
+      if (!c.histogram) {
+        const double lo = c.moments.count() ? c.moments.min() : 0.0;
+        double hi = c.moments.count() ? c.moments.max() : 1.0;
+        if (!(hi > lo)) hi = lo + 1.0;
+        c.histogram.emplace(lo, hi, bins);
+        for (const double v : c.values) c.histogram->add(v);
+      }
+      const auto& m = c.moments;
+      table.meta(c.name + ".count", m.count());
+      table.meta(c.name + ".nan", m.nan_count());
+      table.meta(c.name + ".mean", m.mean());
+      table.meta(c.name + ".std", m.stddev());
+      table.meta(c.name + ".skewness", m.skewness());
+      table.meta(c.name + ".kurtosis", m.kurtosis());
+      table.meta(c.name + ".min", m.min());
+      table.meta(c.name + ".max", m.max());
+      table.meta(c.name + ".outside", c.histogram->below() + c.histogram->above());
+    }
+    std::vector<std::string> header{"column", "x", "pdf", "count"};
+    if (fits) {
+      header.push_back("normal");
+      header.push_back("laplace");
+    }
+    table.columns(header);
+    for (const auto& c : columns) {
+      const auto& h = *c.histogram;
+      const double mean = c.moments.mean(), sd = c.moments.stddev(), b = sd / std::numbers::sqrt2;
+      for (int k = 0; k < h.bins(); ++k) {
+        const double x = h.centre(k);
+        table.cell(c.name).cell(x).cell(h.density(k)).cell(h.count(k));
+        if (fits) {
+          table.cell(std::exp(-0.5 * (x - mean) * (x - mean) / (sd * sd)) / (sd * std::sqrt(2.0 * std::numbers::pi)));
+          table.cell(std::exp(-std::abs(x - mean) / b) / (2.0 * b));
+        }
+        table.end_row();
+      }
+    }
+    return 0;
+  });
+}
