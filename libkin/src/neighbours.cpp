@@ -124,10 +124,6 @@ std::vector<NeighbourPair> find_pairs(const Box& box, int dim, std::span<const d
       }
     }
   }
-  // A stable order, whatever the cell layout: by i, then j.
-  std::sort(pairs.begin(), pairs.end(), [](const NeighbourPair& a, const NeighbourPair& b) {
-    return a.i != b.i ? a.i < b.i : a.j < b.j;
-  });
   return pairs;
 }
 

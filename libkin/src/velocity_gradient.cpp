@@ -41,6 +41,19 @@ Adjacency adjacency(std::size_t n, const std::vector<NeighbourPair>& pairs) {
   return a;
 }
 
+// Smallest and largest eigenvalues of a symmetric matrix, in closed form.
+std::pair<double, double> eigen_range(const Eigen::Matrix2d& R) {
+  const double half_trace = 0.5 * (R(0, 0) + R(1, 1));
+  const double spread = std::hypot(0.5 * (R(0, 0) - R(1, 1)), R(0, 1));
+  return {half_trace - spread, half_trace + spread};
+}
+
+std::pair<double, double> eigen_range(const Eigen::Matrix3d& R) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(R, Eigen::EigenvaluesOnly);
+  return {eig.eigenvalues()[0], eig.eigenvalues()[2]};
+}
+
 template <int D>
 void gradients(Frame& frame, const std::vector<NeighbourPair>& pairs, const VelocityGradientOptions& o,
                VelocityGradientCounts& counts) {
@@ -80,9 +93,8 @@ void gradients(Frame& frame, const std::vector<NeighbourPair>& pairs, const Velo
       ++too_few;
       continue;
     }
-    const Eigen::SelfAdjointEigenSolver<Matrix> eig(R, Eigen::EigenvaluesOnly);
-    const auto& lambda = eig.eigenvalues();  // ascending
-    if (!(lambda[0] > o.min_eigen_ratio * lambda[D - 1])) {
+    const auto [smallest, largest] = eigen_range(R);
+    if (!(smallest > o.min_eigen_ratio * largest)) {
       L[i].setConstant(nan);
       ++singular;
       continue;

@@ -55,7 +55,9 @@ TEST(Frame, ViewsStayValidWhenColumnsAreAddedOrRemoved) {
   f.resize(3);
   auto vx = f.add_real("vx");
   vx[2] = 7.0;
-  for (const char* c : {"x", "y", "id", "dvx", "eps_s", "w", "radius", "type", "omegaz"}) f.add_real(c == std::string("id") || c == std::string("type") ? "k_" + std::string(c) : c);
+  // Canonical columns go in front of vx, extras after it: both move the column list.
+  for (const char* c : {"x", "y", "dvx", "eps_s", "w", "radius", "omegaz"}) f.add_real(c);
+  f.add_integer("id");
   f.remove("y");
   EXPECT_EQ(vx.data(), f.real("vx").data());
   EXPECT_EQ(vx[2], 7.0);

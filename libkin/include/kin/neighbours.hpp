@@ -19,7 +19,7 @@ struct NeighbourPair {
   int image_b;
 };
 
-// All pairs with |dr| < cutoff. Positions may lie outside the primary cell (they are
+// All pairs with |dr| < cutoff, in a fixed order (by cell; the same for the same input). Positions may lie outside the primary cell (they are
 // wrapped here, and the wrapping is accounted for in dr and image_b). z is ignored in 2D (an
 // empty span is fine). Throws kin::Error when the cutoff exceeds half the box's perpendicular
 // width along a periodic axis (a pair would then have several images in range).
