@@ -13,9 +13,10 @@ std::vector<kin::Frame> g_frames;
 
 void gradient(benchmark::State& state) {
   std::int64_t grains = 0;
+  kin::VelocityGradient gradient;
   for (auto _ : state) {
     for (auto& f : g_frames) {
-      const auto counts = kin::VelocityGradient().apply(f);
+      const auto counts = gradient.apply(f);
       grains += static_cast<std::int64_t>(counts.grains);
     }
   }

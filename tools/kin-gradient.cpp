@@ -32,13 +32,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
-    const kin::VelocityGradientOptions given = options;
+    kin::VelocityGradient gradient(options);
     std::size_t grains = 0, too_few = 0, singular = 0;
     kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) {
       kin::tools::resolve_shear_rate(frame, gdot, false);
-      kin::VelocityGradientOptions o = given;
-      if (o.cutoff == 0.0) o.cutoff = 2.0 * kin::tools::resolve_diameter(frame, diameter);
-      const auto counts = kin::VelocityGradient(o).apply(frame);
+      const double cutoff = options.cutoff > 0.0 ? options.cutoff : 2.0 * kin::tools::resolve_diameter(frame, diameter);
+      const auto counts = gradient.apply(frame, cutoff);
       grains += counts.grains;
       too_few += counts.too_few_neighbours;
       singular += counts.near_singular;

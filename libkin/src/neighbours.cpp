@@ -32,6 +32,13 @@ std::array<double, 3> face_distances(const Box& box, int dim) {
 
 std::vector<NeighbourPair> find_pairs(const Box& box, int dim, std::span<const double> x, std::span<const double> y,
                                       std::span<const double> z, double cutoff) {
+  NeighbourSearch search;
+  return search.find(box, dim, x, y, z, cutoff);
+}
+
+const std::vector<NeighbourPair>& NeighbourSearch::find(const Box& box, int dim, std::span<const double> x,
+                                                        std::span<const double> y, std::span<const double> z,
+                                                        double cutoff) {
   const std::size_t n = x.size();
   if (!(cutoff > 0.0)) throw Error("neighbour cutoff must be positive");
   if (y.size() != n || (dim == 3 && z.size() != n)) throw Error("position columns differ in length");
@@ -52,9 +59,12 @@ std::vector<NeighbourPair> find_pairs(const Box& box, int dim, std::span<const d
   const std::size_t ncells = static_cast<std::size_t>(cells[0]) * cells[1] * cells[2];
 
   // Wrapped fractional positions, the wrap counts, and the cell of each particle.
-  std::vector<Vec3> r(n);
-  std::vector<std::array<int, 3>> wrapped(n);
-  std::vector<std::uint32_t> cell_of(n);
+  auto& r = r_;
+  auto& wrapped = wrapped_;
+  auto& cell_of = cell_of_;
+  r.resize(n);
+  wrapped.resize(n);
+  cell_of.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 p{x[i], y[i], dim == 3 ? z[i] : box.centre()[2]};
     wrapped[i] = box.wrap(p);
@@ -65,65 +75,90 @@ std::vector<NeighbourPair> find_pairs(const Box& box, int dim, std::span<const d
     cell_of[i] = static_cast<std::uint32_t>((c[2] * cells[1] + c[1]) * cells[0] + c[0]);
   }
   // Particles sorted by cell (counting sort): start[c] .. start[c+1] in `order`.
-  std::vector<std::uint32_t> start(ncells + 1, 0), order(n);
+  auto& start = start_;
+  auto& order = order_;
+  start.assign(ncells + 1, 0);
+  order.resize(n);
   for (std::size_t i = 0; i < n; ++i) ++start[cell_of[i] + 1];
   for (std::size_t c = 0; c < ncells; ++c) start[c + 1] += start[c];
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  fill_.assign(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order[fill_[cell_of[i]]++] = static_cast<std::uint32_t>(i);
 
-  std::vector<NeighbourPair> pairs;
-  pairs.reserve(n * (dim == 2 ? 4 : 8));
-  const double cut2 = cutoff * cutoff;
+  // Half stencil: each pair of cells (with the shift between them) is visited once, the home
+  // cell with itself for pairs inside a cell. Offsets are those after (0,0,0) in
+  // lexicographic (d2, d1, d0) order.
+  struct Offset {
+    int d[3];
+  };
+  std::vector<Offset> stencil;
   const int dz = dim == 3 ? 1 : 0;
-  for (int c2 = 0; c2 < cells[2]; ++c2) {
-    for (int c1 = 0; c1 < cells[1]; ++c1) {
-      for (int c0 = 0; c0 < cells[0]; ++c0) {
-        const std::uint32_t home = static_cast<std::uint32_t>((c2 * cells[1] + c1) * cells[0] + c0);
-        // Each neighbouring cell with the box shift that brings it next to this one; a cell
-        // reached twice through different shifts (fewer than three cells along an axis) is a
-        // different image and is visited twice.
-        for (int d2 = -dz; d2 <= dz; ++d2) {
-          for (int d1 = -1; d1 <= 1; ++d1) {
-            for (int d0 = -1; d0 <= 1; ++d0) {
-              const int o[3] = {c0 + d0, c1 + d1, c2 + d2};
-              int m[3], shift[3] = {0, 0, 0};
-              bool outside = false;
-              for (int a = 0; a < 3; ++a) {
-                m[a] = o[a];
-                if (o[a] < 0 || o[a] >= cells[a]) {
-                  if (a >= dim || !box.periodic[a]) {
-                    outside = true;
-                    break;
-                  }
-                  shift[a] = o[a] < 0 ? -1 : 1;
-                  m[a] = o[a] - shift[a] * cells[a];
-                }
-              }
-              if (outside) continue;
-              const std::uint32_t other = static_cast<std::uint32_t>((m[2] * cells[1] + m[1]) * cells[0] + m[0]);
-              Vec3 offset{0.0, 0.0, 0.0};
-              for (int a = 0; a < 3; ++a) {
-                for (int k = 0; k < 3; ++k) offset[k] += shift[a] * e[a][k];
-              }
-              for (std::uint32_t pi = start[home]; pi < start[home + 1]; ++pi) {
-                const std::uint32_t i = order[pi];
-                for (std::uint32_t pj = start[other]; pj < start[other + 1]; ++pj) {
-                  const std::uint32_t j = order[pj];
-                  if (j <= i) continue;  // each pair once: the (j, i) visit is the mirror
-                  const Vec3 dr{r[j][0] + offset[0] - r[i][0], r[j][1] + offset[1] - r[i][1],
-                                dim == 3 ? r[j][2] + offset[2] - r[i][2] : 0.0};
-                  if (dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] >= cut2) continue;
-                  pairs.push_back({i, j, dr, shift[1] - wrapped[j][1] + wrapped[i][1]});
-                }
-              }
+  for (int d2 = -dz; d2 <= dz; ++d2) {
+    for (int d1 = -1; d1 <= 1; ++d1) {
+      for (int d0 = -1; d0 <= 1; ++d0) {
+        if (d2 > 0 || (d2 == 0 && (d1 > 0 || (d1 == 0 && d0 > 0)))) stencil.push_back({{d0, d1, d2}});
+      }
+    }
+  }
+  const double cut2 = cutoff * cutoff;
+  // One slab of cells (fixed c2, c1) per task; slabs are joined in order, so the pair order
+  // does not depend on the thread count.
+  const int slabs = cells[1] * cells[2];
+  auto& found = found_;
+  found.resize(static_cast<std::size_t>(slabs));
+  for (auto& f : found) f.clear();
+  auto add_pair = [&](std::vector<NeighbourPair>& out, std::uint32_t i, std::uint32_t j, const Vec3& offset, int shift_b) {
+    Vec3 dr{r[j][0] + offset[0] - r[i][0], r[j][1] + offset[1] - r[i][1], dim == 3 ? r[j][2] + offset[2] - r[i][2] : 0.0};
+    if (dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] >= cut2) return;
+    int image = shift_b - wrapped[j][1] + wrapped[i][1];
+    if (j < i) {  // report with i < j: the mirror pair
+      std::swap(i, j);
+      dr = {-dr[0], -dr[1], -dr[2]};
+      image = -image;
+    }
+    out.push_back({i, j, dr, image});
+  };
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int slab = 0; slab < slabs; ++slab) {
+    const int c1 = slab % cells[1], c2 = slab / cells[1];
+    auto& out = found[static_cast<std::size_t>(slab)];
+    for (int c0 = 0; c0 < cells[0]; ++c0) {
+      const std::uint32_t home = static_cast<std::uint32_t>((c2 * cells[1] + c1) * cells[0] + c0);
+      for (std::uint32_t pi = start[home]; pi < start[home + 1]; ++pi) {
+        for (std::uint32_t pj = pi + 1; pj < start[home + 1]; ++pj) add_pair(out, order[pi], order[pj], {0, 0, 0}, 0);
+      }
+      for (const Offset& st : stencil) {
+        const int o[3] = {c0 + st.d[0], c1 + st.d[1], c2 + st.d[2]};
+        int m[3], shift[3] = {0, 0, 0};
+        bool outside = false;
+        for (int a = 0; a < 3; ++a) {
+          m[a] = o[a];
+          if (o[a] < 0 || o[a] >= cells[a]) {
+            if (a >= dim || !box.periodic[a]) {
+              outside = true;
+              break;
             }
+            shift[a] = o[a] < 0 ? -1 : 1;
+            m[a] = o[a] - shift[a] * cells[a];
           }
+        }
+        if (outside) continue;
+        const std::uint32_t other = static_cast<std::uint32_t>((m[2] * cells[1] + m[1]) * cells[0] + m[0]);
+        Vec3 offset{0.0, 0.0, 0.0};
+        for (int a = 0; a < 3; ++a) {
+          for (int k = 0; k < 3; ++k) offset[k] += shift[a] * e[a][k];
+        }
+        for (std::uint32_t pi = start[home]; pi < start[home + 1]; ++pi) {
+          for (std::uint32_t pj = start[other]; pj < start[other + 1]; ++pj) add_pair(out, order[pi], order[pj], offset, shift[1]);
         }
       }
     }
   }
+  std::size_t total = 0;
+  for (const auto& f : found) total += f.size();
+  auto& pairs = pairs_;
+  pairs.clear();
+  pairs.reserve(total);
+  for (const auto& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
   return pairs;
 }
 

@@ -18,33 +18,11 @@ namespace {
 
 constexpr const char* kAxes = "xyz";
 
-// For each grain, the pairs it belongs to (CSR), so that each grain's sums run in a fixed
-// order whatever the thread count.
-struct Adjacency {
-  std::vector<std::uint32_t> start, pair;
-};
-
-Adjacency adjacency(std::size_t n, const std::vector<NeighbourPair>& pairs) {
-  Adjacency a;
-  a.start.assign(n + 1, 0);
-  for (const auto& p : pairs) {
-    ++a.start[p.i + 1];
-    ++a.start[p.j + 1];
-  }
-  for (std::size_t i = 0; i < n; ++i) a.start[i + 1] += a.start[i];
-  a.pair.resize(a.start[n]);
-  std::vector<std::uint32_t> fill(a.start.begin(), a.start.end() - 1);
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    a.pair[fill[pairs[k].i]++] = static_cast<std::uint32_t>(k);
-    a.pair[fill[pairs[k].j]++] = static_cast<std::uint32_t>(k);
-  }
-  return a;
-}
-
 // Smallest and largest eigenvalues of a symmetric matrix, in closed form.
 std::pair<double, double> eigen_range(const Eigen::Matrix2d& R) {
   const double half_trace = 0.5 * (R(0, 0) + R(1, 1));
-  const double spread = std::hypot(0.5 * (R(0, 0) - R(1, 1)), R(0, 1));
+  const double half_difference = 0.5 * (R(0, 0) - R(1, 1));
+  const double spread = std::sqrt(half_difference * half_difference + R(0, 1) * R(0, 1));
   return {half_trace - spread, half_trace + spread};
 }
 
@@ -56,50 +34,55 @@ std::pair<double, double> eigen_range(const Eigen::Matrix3d& R) {
 
 template <int D>
 void gradients(Frame& frame, const std::vector<NeighbourPair>& pairs, const VelocityGradientOptions& o,
-               VelocityGradientCounts& counts) {
+               VelocityGradientCounts& counts, std::vector<Eigen::Matrix<double, D, D>>& R,
+               std::vector<Eigen::Matrix<double, D, D>>& L, std::vector<std::int64_t>& count) {
   using Matrix = Eigen::Matrix<double, D, D>;
   const std::size_t n = frame.size();
-  const Adjacency adj = adjacency(n, pairs);
   const char* velocity[3] = {"vx", "vy", "vz"};
   std::array<std::span<const double>, 3> v;
   for (int a = 0; a < D; ++a) v[a] = frame.real(velocity[a]);
   const double image_vx = frame.box.shear_velocity();
 
-  std::vector<Matrix> L(n);
-  std::vector<std::int64_t> count(n);
+  // Sums over each grain's pairs, in the pair list's order (one pass, not threaded, so the
+  // bits do not depend on the thread count). r (x) r and v (x) r do not change when both
+  // vectors flip, so a pair adds the same to both of its grains. L holds sum v r^T for now.
+  R.assign(n, Matrix::Zero());
+  L.assign(n, Matrix::Zero());
+  count.assign(n, 0);
+  for (const NeighbourPair& p : pairs) {
+    Eigen::Matrix<double, D, 1> r, dv;
+    for (int a = 0; a < D; ++a) {
+      r[a] = p.dr[a];
+      dv[a] = v[a][p.j] - v[a][p.i];
+    }
+    dv[0] += p.image_b * image_vx;
+    const Matrix rr = r * r.transpose();
+    const Matrix vr = dv * r.transpose();
+    R[p.i] += rr;
+    R[p.j] += rr;
+    L[p.i] += vr;
+    L[p.j] += vr;
+    ++count[p.i];
+    ++count[p.j];
+  }
+
   std::size_t too_few = 0, singular = 0;
   const double nan = std::numeric_limits<double>::quiet_NaN();
 #pragma omp parallel for schedule(static) reduction(+ : too_few, singular)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    Matrix R = Matrix::Zero(), V = Matrix::Zero();
-    // r (x) r and v (x) r do not change when both vectors flip, so a pair adds the same to
-    // both of its grains.
-    for (std::uint32_t k = adj.start[i]; k < adj.start[i + 1]; ++k) {
-      const NeighbourPair& p = pairs[adj.pair[k]];
-      Eigen::Matrix<double, D, 1> r, dv;
-      for (int a = 0; a < D; ++a) {
-        r[a] = p.dr[a];
-        dv[a] = v[a][p.j] - v[a][p.i];
-      }
-      dv[0] += p.image_b * image_vx;
-      R.noalias() += r * r.transpose();
-      V.noalias() += dv * r.transpose();
-    }
-    const auto m = static_cast<std::int64_t>(adj.start[i + 1] - adj.start[i]);
-    count[i] = m;
-    if (m < o.min_neighbours) {
+    if (count[i] < o.min_neighbours) {
       L[i].setConstant(nan);
       ++too_few;
       continue;
     }
-    const auto [smallest, largest] = eigen_range(R);
+    const auto [smallest, largest] = eigen_range(R[i]);
     if (!(smallest > o.min_eigen_ratio * largest)) {
       L[i].setConstant(nan);
       ++singular;
       continue;
     }
-    L[i] = V * R.inverse();  // L = (sum v r^T)(sum r r^T)^-1 = F^T of eq. (4)
+    L[i] = (L[i] * R[i].inverse()).eval();  // L = (sum v r^T)(sum r r^T)^-1 = F^T of eq. (4)
   }
   counts.too_few_neighbours = too_few;
   counts.near_singular = singular;
@@ -139,7 +122,19 @@ void gradients(Frame& frame, const std::vector<NeighbourPair>& pairs, const Velo
 
 }  // namespace
 
-VelocityGradient::VelocityGradient(VelocityGradientOptions options) : options_(options) {
+struct VelocityGradient::Workspace {
+  NeighbourSearch search;
+  std::vector<Eigen::Matrix2d> R2, L2;
+  std::vector<Eigen::Matrix3d> R3, L3;
+  std::vector<std::int64_t> count;
+};
+
+VelocityGradient::~VelocityGradient() = default;
+VelocityGradient::VelocityGradient(VelocityGradient&&) noexcept = default;
+VelocityGradient& VelocityGradient::operator=(VelocityGradient&&) noexcept = default;
+
+VelocityGradient::VelocityGradient(VelocityGradientOptions options)
+    : options_(options), work_(std::make_unique<Workspace>()) {
   if (options_.min_neighbours < 1) throw Error("min_neighbours must be at least 1");
   if (!(options_.min_eigen_ratio >= 0.0 && options_.min_eigen_ratio < 1.0)) {
     throw Error("min_eigen_ratio must be in [0, 1)");
@@ -147,10 +142,10 @@ VelocityGradient::VelocityGradient(VelocityGradientOptions options) : options_(o
   if (options_.cutoff < 0.0) throw Error("the neighbour cutoff must be positive");
 }
 
-VelocityGradientCounts VelocityGradient::apply(Frame& frame) const {
+VelocityGradientCounts VelocityGradient::apply(Frame& frame, double cutoff_override) {
   VelocityGradientCounts counts;
   counts.grains = frame.size();
-  double cutoff = options_.cutoff;
+  double cutoff = cutoff_override > 0.0 ? cutoff_override : options_.cutoff;
   if (cutoff == 0.0) {
     const auto d = mean_diameter(frame);
     if (!d) throw Error("the frame has no radius column nor mean_diameter metadata: give the cutoff or the diameter");
@@ -158,11 +153,12 @@ VelocityGradientCounts VelocityGradient::apply(Frame& frame) const {
   }
   counts.cutoff = cutoff;
   const auto z = frame.dim == 3 ? frame.real("z") : std::span<const double>();
-  const auto pairs = find_pairs(frame.box, frame.dim, frame.real("x"), frame.real("y"), z, cutoff);
+  Workspace& w = *work_;
+  const auto& pairs = w.search.find(frame.box, frame.dim, frame.real("x"), frame.real("y"), z, cutoff);
   if (frame.dim == 2) {
-    gradients<2>(frame, pairs, options_, counts);
+    gradients<2>(frame, pairs, options_, counts, w.R2, w.L2, w.count);
   } else {
-    gradients<3>(frame, pairs, options_, counts);
+    gradients<3>(frame, pairs, options_, counts, w.R3, w.L3, w.count);
   }
   return counts;
 }

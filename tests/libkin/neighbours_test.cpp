@@ -68,7 +68,8 @@ TEST_P(Neighbours, CellListEqualsBruteForce) {
 INSTANTIATE_TEST_SUITE_P(Boxes, Neighbours,
                          ::testing::Values(Case{2, 0.0, 0.1}, Case{2, 0.0, 1.0 / 3.0}, Case{2, 0.25, 0.2},
                                            Case{2, 0.499, 1.0 / 3.0}, Case{2, -0.499, 0.3}, Case{2, -0.2, 0.05},
-                                           Case{3, 0.0, 0.0}, Case{3, 0.45, 0.0}, Case{3, -0.3, 0.0}));
+                                           Case{2, 0.3, 0.45}, Case{2, -0.45, 0.49}, Case{3, 0.0, 0.0},
+                                           Case{3, 0.45, 0.0}, Case{3, -0.3, 0.0}));
 
 TEST(NeighboursWrap, PositionsOutsideTheCellCountTheirImages) {
   // j sits one box height above the cell: its image in range is one b below, so image_b is -1

@@ -2,6 +2,7 @@
 // Neighbour search: every pair of particles closer than a cutoff, across periodic and
 // Lees-Edwards images (any tilt), 2D or 3D, with a cell list in the box's own (fractional)
 // coordinates: O(N) per frame.
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -17,6 +18,22 @@ struct NeighbourPair {
   // j's image is displaced by image_b box vectors b (the Lees-Edwards direction): it moves
   // at v_j + image_b * box.shear_velocity() in x.
   int image_b;
+};
+
+// Finds pairs frame after frame, keeping its buffers (a trajectory's frames are alike, so
+// nothing is allocated after the first). Not for use by several threads at once.
+class NeighbourSearch {
+ public:
+  // See find_pairs; the result stays valid until the next call.
+  const std::vector<NeighbourPair>& find(const Box& box, int dim, std::span<const double> x, std::span<const double> y,
+                                         std::span<const double> z, double cutoff);
+
+ private:
+  std::vector<Vec3> r_;
+  std::vector<std::array<int, 3>> wrapped_;
+  std::vector<std::uint32_t> cell_of_, start_, order_, fill_;
+  std::vector<std::vector<NeighbourPair>> found_;
+  std::vector<NeighbourPair> pairs_;
 };
 
 // All pairs with |dr| < cutoff, in a fixed order (by cell; the same for the same input). Positions may lie outside the primary cell (they are

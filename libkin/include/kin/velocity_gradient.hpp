@@ -13,6 +13,7 @@
 // when <r r> is near singular: its smallest eigenvalue below min_eigen_ratio times its largest
 // (collinear neighbours), where a few grains would otherwise dominate kurtosis and REV curves.
 #include <cstddef>
+#include <memory>
 
 #include "kin/frame.hpp"
 
@@ -35,12 +36,20 @@ class VelocityGradient {
  public:
   // Throws kin::Error on a meaningless option (min_neighbours < 1, ratio outside [0, 1)).
   explicit VelocityGradient(VelocityGradientOptions options = {});
+  ~VelocityGradient();
+  VelocityGradient(VelocityGradient&&) noexcept;
+  VelocityGradient& operator=(VelocityGradient&&) noexcept;
+
   // Adds Lxx Lxy Lyx Lyy (3D: all nine), eps_s w eps_v (3D: D.. and W.. too) and neighbours.
-  // Throws when the cutoff is 0 and the frame gives no mean diameter.
-  VelocityGradientCounts apply(Frame& frame) const;
+  // cutoff > 0 overrides the options' one for this frame. Throws when no cutoff is given and
+  // the frame has no mean diameter. Keeps its buffers from frame to frame (one object per
+  // thread).
+  VelocityGradientCounts apply(Frame& frame, double cutoff = 0.0);
 
  private:
+  struct Workspace;
   VelocityGradientOptions options_;
+  std::unique_ptr<Workspace> work_;
 };
 
 }  // namespace kin
