@@ -83,6 +83,10 @@ const std::vector<NeighbourPair>& NeighbourSearch::find(const Box& box, int dim,
   for (std::size_t c = 0; c < ncells; ++c) start[c + 1] += start[c];
   fill_.assign(start.begin(), start.end() - 1);
   for (std::size_t i = 0; i < n; ++i) order[fill_[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  // Positions in cell order, so that the inner loops read memory in sequence.
+  auto& sorted = sorted_;
+  sorted.resize(n);
+  for (std::size_t k = 0; k < n; ++k) sorted[k] = r[order[k]];
 
   // Half stencil: each pair of cells (with the shift between them) is visited once, the home
   // cell with itself for pairs inside a cell. Offsets are those after (0,0,0) in
@@ -106,9 +110,13 @@ const std::vector<NeighbourPair>& NeighbourSearch::find(const Box& box, int dim,
   auto& found = found_;
   found.resize(static_cast<std::size_t>(slabs));
   for (auto& f : found) f.clear();
-  auto add_pair = [&](std::vector<NeighbourPair>& out, std::uint32_t i, std::uint32_t j, const Vec3& offset, int shift_b) {
-    Vec3 dr{r[j][0] + offset[0] - r[i][0], r[j][1] + offset[1] - r[i][1], dim == 3 ? r[j][2] + offset[2] - r[i][2] : 0.0};
+  // pi, pj: places in cell order.
+  auto add_pair = [&](std::vector<NeighbourPair>& out, std::uint32_t pi, std::uint32_t pj, const Vec3& offset, int shift_b) {
+    const Vec3& ri = sorted[pi];
+    const Vec3& rj = sorted[pj];
+    Vec3 dr{rj[0] + offset[0] - ri[0], rj[1] + offset[1] - ri[1], rj[2] + offset[2] - ri[2]};
     if (dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] >= cut2) return;
+    std::uint32_t i = order[pi], j = order[pj];
     int image = shift_b - wrapped[j][1] + wrapped[i][1];
     if (j < i) {  // report with i < j: the mirror pair
       std::swap(i, j);
@@ -124,7 +132,7 @@ const std::vector<NeighbourPair>& NeighbourSearch::find(const Box& box, int dim,
     for (int c0 = 0; c0 < cells[0]; ++c0) {
       const std::uint32_t home = static_cast<std::uint32_t>((c2 * cells[1] + c1) * cells[0] + c0);
       for (std::uint32_t pi = start[home]; pi < start[home + 1]; ++pi) {
-        for (std::uint32_t pj = pi + 1; pj < start[home + 1]; ++pj) add_pair(out, order[pi], order[pj], {0, 0, 0}, 0);
+        for (std::uint32_t pj = pi + 1; pj < start[home + 1]; ++pj) add_pair(out, pi, pj, {0, 0, 0}, 0);
       }
       for (const Offset& st : stencil) {
         const int o[3] = {c0 + st.d[0], c1 + st.d[1], c2 + st.d[2]};
@@ -148,7 +156,7 @@ const std::vector<NeighbourPair>& NeighbourSearch::find(const Box& box, int dim,
           for (int k = 0; k < 3; ++k) offset[k] += shift[a] * e[a][k];
         }
         for (std::uint32_t pi = start[home]; pi < start[home + 1]; ++pi) {
-          for (std::uint32_t pj = start[other]; pj < start[other + 1]; ++pj) add_pair(out, order[pi], order[pj], offset, shift[1]);
+          for (std::uint32_t pj = start[other]; pj < start[other + 1]; ++pj) add_pair(out, pi, pj, offset, shift[1]);
         }
       }
     }

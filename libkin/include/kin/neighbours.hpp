@@ -29,7 +29,7 @@ class NeighbourSearch {
                                          std::span<const double> z, double cutoff);
 
  private:
-  std::vector<Vec3> r_;
+  std::vector<Vec3> r_, sorted_;
   std::vector<std::array<int, 3>> wrapped_;
   std::vector<std::uint32_t> cell_of_, start_, order_, fill_;
   std::vector<std::vector<NeighbourPair>> found_;
