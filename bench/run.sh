@@ -80,3 +80,28 @@ awk -F'\t' 'NR > 3 { t[$1 "|" $2] = $3 }
   }' f1="$(basename "$dump")" f2="$(basename "$xyz")" "$out" | sort > "$results/ratios.tsv"
 { echo; printf "ratio\tvalue\n"; cat "$results/ratios.tsv"; } >> "$out"
 column -t -s $'\t' "$out"
+
+# The velocity gradient (issue 3): kin-gradient end to end (read the stream, compute, write it)
+# and the library call alone, against the numpy/scipy version, on the same extended XYZ.
+# The trajectory has no shear_rate in its frames; its Lees-Edwards rate is 0.01.
+grad=$results/gradient.tsv
+{
+  echo "# tool=bench/run.sh gradient n=$n frames=$frames cutoff=2 shear_rate=0.01"
+  printf "what\tseconds\tgrains_per_s\n"
+  for threads in 1 "$(nproc)"; do
+    t=$(best_of_3 env OMP_NUM_THREADS=$threads "$build/tools/kin-gradient" -q --gdot 0.01 "$xyz")
+    printf "kin-gradient end to end, %s thread(s)\t%s\t%s\n" "$threads" "$t" "$(awk -v t="$t" -v g=$((n * frames)) 'BEGIN { printf "%.0f", g / t }')"
+  done
+  for threads in 1 "$(nproc)"; do
+    OMP_NUM_THREADS=$threads "$build/bench/bench_gradient" "$xyz" 0.01 --benchmark_min_time=1 --benchmark_format=csv 2> /dev/null |
+      awk -F, -v t="$threads" 'NR == 2 { printf "library VelocityGradient::apply, %s thread(s)\t-\t%.0f\n", t, $(NF) }'
+  done
+  if /usr/bin/python3 -c "import scipy" 2> /dev/null; then
+    t0=$(date +%s.%N)
+    env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE /usr/bin/python3 "$here/gradient_numpy.py" "$xyz" 2 0.01 > /dev/null
+    t1=$(date +%s.%N)
+    t=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.4f", b - a }')
+    printf "numpy/scipy (cKDTree + least squares)\t%s\t%s\n" "$t" "$(awk -v t="$t" -v g=$((n * frames)) 'BEGIN { printf "%.0f", g / t }')"
+  fi
+} > "$grad"
+column -t -s $'\t' "$grad"

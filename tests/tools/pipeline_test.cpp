@@ -70,5 +70,34 @@ TEST(Pipeline, ConvertNonaffineGradientPdfEqualsTheLibrary) {
   EXPECT_NEAR(eps_s.mean(), gdot / 2, 4 * eps_s.stddev() / std::sqrt(static_cast<double>(eps_s.count())));
 }
 
+TEST(Pipeline, OutputDoesNotDependOnTheThreadCount) {
+  // Large frames, so that row parsing, row formatting and the gradient all run in parallel.
+  test::TempDir dir;
+  std::vector<Frame> frames;
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  for (std::uint64_t k = 0; k < 2; ++k) {
+    Frame f = test::random_grains(2, 20000, 0.2, 50 + k, 0.01);
+    auto vx = f.add_real("vx");
+    auto vy = f.add_real("vy");
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      vx[i] = 0.01 * f.real("y")[i] + noise(rng);
+      vy[i] = noise(rng);
+    }
+    frames.push_back(f);
+  }
+  test::write_all(dir.file("in.dump"), formats::Format::LammpsDump, frames);
+  const std::string tools = KIN_TOOLS_DIR;
+  for (const char* threads : {"1", "2"}) {
+    const std::string cmd = std::string("OMP_NUM_THREADS=") + threads + " " + tools + "/kin-convert " + dir.file("in.dump") +
+                            " | OMP_NUM_THREADS=" + threads + " " + tools + "/kin-gradient -q --gdot 0.01 > " +
+                            dir.file(std::string("out") + threads + ".xyz");
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  const std::string one = test::read_file(dir.file("out1.xyz"));
+  EXPECT_GT(one.size(), 1000000u);
+  EXPECT_TRUE(one == test::read_file(dir.file("out2.xyz")));
+}
+
 }  // namespace
 }  // namespace kin
