@@ -53,8 +53,13 @@ FdSink::~FdSink() {
 }
 
 void FdSink::flush() {
-  const char* p = buf_.data();
-  std::size_t left = buf_.size();
+  write_all(buf_);
+  buf_.clear();
+}
+
+void FdSink::write_all(std::string_view bytes) {
+  const char* p = bytes.data();
+  std::size_t left = bytes.size();
   while (left > 0) {
     const ssize_t w = ::write(fd_, p, left);
     if (w < 0) {
@@ -64,10 +69,14 @@ void FdSink::flush() {
     p += w;
     left -= static_cast<std::size_t>(w);
   }
-  buf_.clear();
 }
 
 void FdSink::write(std::string_view bytes) {
+  if (bytes.size() >= kFlushAt / 8) {  // a big piece goes out as it is, after what is buffered
+    flush();
+    write_all(bytes);
+    return;
+  }
   buf_.append(bytes);
   if (buf_.size() >= kFlushAt) flush();
 }

@@ -48,6 +48,7 @@ class FdSink : public ByteSink {
 
  private:
   void flush();
+  void write_all(std::string_view bytes);
   int fd_ = -1;
   bool owned_ = false;
   std::string name_;

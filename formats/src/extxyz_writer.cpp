@@ -36,7 +36,7 @@ class ExtXyzWriter : public Writer {
     std::vector<const Column*> sources;  // null: the zero z of a 2D frame
     const std::string properties = plan(f, sources);
     write_comment(f, properties);
-    write_rows(buf_, out_, sources, f.size(), path_);
+    write_rows(buf_, out_, sources, f.size(), path_, scratch_);
     out_.write(buf_);
   }
 
@@ -124,6 +124,7 @@ class ExtXyzWriter : public Writer {
   TextOutput out_;
   std::string path_;
   std::string buf_;
+  std::vector<std::string> scratch_;
 };
 
 }  // namespace

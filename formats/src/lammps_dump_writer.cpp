@@ -80,12 +80,13 @@ class LammpsDumpWriter : public Writer {
     buf_ += '\n';
     std::vector<const Column*> columns;
     for (const Column& c : f.columns()) columns.push_back(&c);
-    write_rows(buf_, out_, columns, f.size(), path_);
+    write_rows(buf_, out_, columns, f.size(), path_, scratch_);
   }
 
   TextOutput out_;
   std::string path_;
   std::string buf_;
+  std::vector<std::string> scratch_;
   std::int64_t frames_ = 0;
 };
 

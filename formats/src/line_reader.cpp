@@ -83,13 +83,14 @@ void LineReader::fail_at(std::int64_t line, std::string_view message) const {
   throw Error(name_ + ":" + std::to_string(line) + ": " + std::string(message));
 }
 
-std::size_t LineReader::next_batch(std::vector<std::string_view>& lines, std::size_t max, std::int64_t& first_line) {
+const std::vector<std::string_view>& LineReader::next_batch(std::size_t max, std::int64_t& first_line) {
+  auto& lines = batch_;
   lines.clear();
   first_line = line_ + 1;
   std::string_view line;
   // The first line may need a refill; the rest are taken only from what the buffer holds, so
   // that no refill moves the bytes the earlier views point into.
-  if (max == 0 || !next(line)) return 0;
+  if (max == 0 || !next(line)) return lines;
   lines.push_back(line);
   while (lines.size() < max) {
     const void* nl = std::memchr(buf_.data() + pos_, '\n', end_ - pos_);
@@ -101,7 +102,7 @@ std::size_t LineReader::next_batch(std::vector<std::string_view>& lines, std::si
     pos_ = at + 1;
     ++line_;
   }
-  return lines.size();
+  return lines;
 }
 
 std::vector<std::string_view> split_fields(std::string_view line) {

@@ -21,9 +21,9 @@ class LineReader {
   // Reads the next line, or throws "name:line: expected <what>, found end of input".
   std::string_view expect(std::string_view what);
   // Up to max complete lines, as many as the buffer holds (reading more only when it holds
-  // none); the views stay valid until the next call. Returns how many; 0 at end of input.
-  // first_line is set to the number of the first one.
-  std::size_t next_batch(std::vector<std::string_view>& lines, std::size_t max, std::int64_t& first_line);
+  // none); the views stay valid until the next call. Empty at end of input. first_line is set
+  // to the number of the first one.
+  const std::vector<std::string_view>& next_batch(std::size_t max, std::int64_t& first_line);
   // Skips n lines quickly; throws like expect() when the input ends first.
   void skip_lines(std::int64_t n, std::string_view what);
 
@@ -42,6 +42,7 @@ class LineReader {
   std::size_t end_ = 0;
   bool eof_ = false;
   std::int64_t line_ = 0;
+  std::vector<std::string_view> batch_;  // kept: a batch of lines is as long as a frame
 };
 
 // Whitespace-separated fields of a line.

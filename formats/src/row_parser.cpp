@@ -122,15 +122,17 @@ void parse_batch(const LineReader& in, const RowParser& rows, const std::vector<
 
 void read_rows(LineReader& in, std::size_t n, const std::vector<Slot>& slots, Frame& frame, const std::string& row_name,
                const std::string& what) {
-  constexpr std::size_t kFirst = 1 << 12;
+  // Up to a million rows are allocated at once (a frame is usually read whole); beyond that
+  // the frame grows as rows arrive.
+  constexpr std::size_t kFirst = 1 << 20;
   std::size_t capacity = std::min(n, kFirst);
   frame.resize(capacity);
   auto rows = std::make_unique<RowParser>(slots, frame, row_name);
-  std::vector<std::string_view> batch;
   std::size_t i = 0;
   while (i < n) {
     std::int64_t first_line = 0;
-    const std::size_t got = in.next_batch(batch, n - i, first_line);
+    const auto& batch = in.next_batch(n - i, first_line);
+    const std::size_t got = batch.size();
     if (got == 0) in.expect(what);  // throws: the input ended inside the frame
     if (i + got > capacity) {
       capacity = std::min(n, std::max(2 * capacity, i + got));

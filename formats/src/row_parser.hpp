@@ -40,9 +40,9 @@ class RowParser {
   std::string what_;
 };
 
-// Reads n rows into frame (columns created from slots). The frame grows as rows arrive, so a
-// header announcing 10^12 particles in a truncated file fails at its end instead of
-// allocating first. what names a row in the truncation message.
+// Reads n rows into frame (columns created from slots). Past a million rows the frame grows
+// as rows arrive, so a header announcing 10^12 particles in a truncated file fails at its end
+// instead of allocating first. what names a row in the truncation message.
 void read_rows(LineReader& in, std::size_t n, const std::vector<Slot>& slots, Frame& frame, const std::string& row_name,
                const std::string& what);
 

@@ -40,12 +40,12 @@ void append_row(std::string& buf, const std::vector<const Column*>& columns, std
 }  // namespace
 
 void write_rows(std::string& buf, TextOutput& out, const std::vector<const Column*>& columns, std::size_t n,
-                std::string_view where) {
+                std::string_view where, std::vector<std::string>& text) {
   // Rows are formatted in chunks, in parallel, and written in order: the bytes do not depend
   // on the thread count. Of several unwritable rows, the first chunk's error is reported.
   constexpr std::size_t kChunk = 2048;
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<std::string> text(std::min<std::size_t>(chunks, 16));
+  text.resize(16);
   for (std::size_t c0 = 0; c0 < chunks; c0 += text.size()) {
     const auto batch = static_cast<std::int64_t>(std::min(text.size(), chunks - c0));
     std::vector<std::string> errors(static_cast<std::size_t>(batch));
@@ -62,12 +62,13 @@ void write_rows(std::string& buf, TextOutput& out, const std::vector<const Colum
     }
     for (std::int64_t c = 0; c < batch; ++c) {
       if (!errors[static_cast<std::size_t>(c)].empty()) throw Error(errors[static_cast<std::size_t>(c)]);
-      buf += text[static_cast<std::size_t>(c)];
-      if (buf.size() > (1 << 20)) {
-        out.write(buf);
-        buf.clear();
-      }
     }
+    // What came before the rows first, then the chunks as they are (no copy into buf).
+    if (!buf.empty()) {
+      out.write(buf);
+      buf.clear();
+    }
+    for (std::int64_t c = 0; c < batch; ++c) out.write(text[static_cast<std::size_t>(c)]);
   }
 }
 

@@ -15,9 +15,10 @@ namespace kin::formats {
 // back as one field).
 void append_cell(std::string& out, const Column& c, std::size_t i, std::string_view where);
 
-// Appends n rows to buf, one space-separated field per column (a null column writes 0, the z
-// of a 2D frame), handing buf to out every megabyte so memory stays bounded.
+// Writes buf, then n rows, one space-separated field per column (a null column writes 0, the
+// z of a 2D frame), formatted in chunks in parallel into scratch (kept by the caller from
+// frame to frame, so that it is allocated once), so memory stays bounded.
 void write_rows(std::string& buf, TextOutput& out, const std::vector<const Column*>& columns, std::size_t n,
-                std::string_view where);
+                std::string_view where, std::vector<std::string>& scratch);
 
 }  // namespace kin::formats

@@ -90,6 +90,13 @@ void Frame::resize(std::size_t n) {
 }
 
 void Frame::clear() {
+  for (Column& c : columns_) {
+    if (auto* v = std::get_if<std::vector<double>>(&c.data)) {
+      spares_.reals.push_back(std::move(*v));
+    } else if (auto* k = std::get_if<std::vector<std::int64_t>>(&c.data)) {
+      spares_.integers.push_back(std::move(*k));
+    }
+  }
   columns_.clear();
   meta.clear();
   n_ = 0;
@@ -124,9 +131,20 @@ Column& Frame::add(std::string_view name, ColumnType type) {
     return c;
   }
   Column c{std::string(name), {}};
+  // New columns are zero (or empty), in storage left by clear() when there is some.
+  auto from_spares = [this](auto& pool) {
+    auto v = std::move(pool.back());
+    pool.pop_back();
+    v.assign(n_, 0);
+    return v;
+  };
   switch (type) {
-    case ColumnType::Integer: c.data = std::vector<std::int64_t>(n_); break;
-    case ColumnType::Real: c.data = std::vector<double>(n_); break;
+    case ColumnType::Integer:
+      c.data = spares_.integers.empty() ? std::vector<std::int64_t>(n_) : from_spares(spares_.integers);
+      break;
+    case ColumnType::Real:
+      c.data = spares_.reals.empty() ? std::vector<double>(n_) : from_spares(spares_.reals);
+      break;
     case ColumnType::Text: c.data = std::vector<std::string>(n_); break;
   }
   // Canonical columns go before the first column of higher rank and before every extra one.

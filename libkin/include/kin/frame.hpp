@@ -68,7 +68,8 @@ class Frame {
   std::size_t size() const { return n_; }
   // Sets the particle count; every column is resized (new entries zero or empty).
   void resize(std::size_t n);
-  // Removes all columns and metadata, keeps capacity where it can.
+  // Removes all columns and metadata. Their storage is kept for the columns added next (a
+  // reader filling the same Frame frame after frame allocates nothing after the first).
   void clear();
 
   bool has(std::string_view name) const { return index_of(name).has_value(); }
@@ -98,8 +99,19 @@ class Frame {
 
  private:
   Column& column_mut(std::string_view name);
+  // Storage of cleared columns, reused by add(); never copied with the frame.
+  struct Spares {
+    std::vector<std::vector<double>> reals;
+    std::vector<std::vector<std::int64_t>> integers;
+    Spares() = default;
+    Spares(const Spares&) {}
+    Spares& operator=(const Spares&) { return *this; }
+    Spares(Spares&&) noexcept = default;
+    Spares& operator=(Spares&&) noexcept = default;
+  };
   std::size_t n_ = 0;
   std::vector<Column> columns_;
+  Spares spares_;
 };
 
 }  // namespace kin
