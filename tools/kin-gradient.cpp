@@ -20,12 +20,11 @@ int main(int argc, char** argv) {
   kin::tools::ShearRateOption gdot;
   kin::tools::Verbosity verbosity;
   kin::VelocityGradientOptions options;
-  std::optional<double> diameter;
+  kin::tools::NeighbourOptions neighbours;
   kin::tools::add_frame_input(app, input);
   kin::tools::add_frame_output(app, output);
   kin::tools::add_shear_rate_option(app, gdot);
-  app.add_option("--cutoff", options.cutoff, "Neighbour distance (default: 2 d, d the mean diameter)");
-  app.add_option("--diameter", diameter, "Mean grain diameter d (default: from the radius column or metadata)");
+  kin::tools::add_neighbour_options(app, neighbours);
   app.add_option("--min-neighbours", options.min_neighbours, "Fewest neighbours for a gradient")->capture_default_str();
   app.add_option("--min-eigen-ratio", options.min_eigen_ratio,
                  "Smallest/largest eigenvalue of sum r r^T below which a grain gets NaN")
@@ -36,8 +35,7 @@ int main(int argc, char** argv) {
     std::size_t grains = 0, too_few = 0, singular = 0;
     kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) {
       kin::tools::resolve_shear_rate(frame, gdot, false);
-      const double cutoff = options.cutoff > 0.0 ? options.cutoff : 2.0 * kin::tools::resolve_diameter(frame, diameter);
-      const auto counts = gradient.apply(frame, cutoff);
+      const auto counts = gradient.apply(frame, kin::tools::resolve_cutoff(frame, neighbours));
       grains += counts.grains;
       too_few += counts.too_few_neighbours;
       singular += counts.near_singular;

@@ -17,24 +17,23 @@ int main(int argc, char** argv) {
   kin::tools::FrameInput input;
   kin::tools::ShearRateOption gdot;
   kin::tools::Verbosity verbosity;
-  double cutoff = 0.0;
-  std::optional<double> diameter;
+  kin::tools::NeighbourOptions neighbours;
   kin::tools::add_frame_input(app, input);
   kin::tools::add_shear_rate_option(app, gdot);
-  app.add_option("--cutoff", cutoff, "Neighbour distance (default: 2 d)");
-  app.add_option("--diameter", diameter, "Mean grain diameter d (default: from the radius column or metadata)");
+  kin::tools::add_neighbour_options(app, neighbours);
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
     kin::tools::TableWriter table("kin-pairs");
     bool started = false;
     kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t index) {
       kin::tools::resolve_shear_rate(frame, gdot, false);
-      const double d = kin::tools::resolve_diameter(frame, diameter);
-      const double cut = cutoff > 0.0 ? cutoff : 2.0 * d;
+      const double cut = kin::tools::resolve_cutoff(frame, neighbours);
       const bool three = frame.dim == 3;
       if (!started) {
         table.meta("cutoff", cut);
-        table.meta("mean_diameter", d);
+        // d for --units inertial downstream, when it is known (the cutoff may have been given).
+        const auto d = neighbours.diameter ? neighbours.diameter : kin::mean_diameter(frame);
+        if (d) table.meta("mean_diameter", *d);
         for (const char* key : {"density", "pressure", "inertial_number"}) {
           if (const auto* v = frame.meta.find(key)) table.meta(key, *v);
         }
@@ -46,8 +45,9 @@ int main(int argc, char** argv) {
       const auto pairs = kin::find_pairs(frame.box, frame.dim, frame.real("x"), frame.real("y"), z, cut);
       const bool ids = frame.has("id");
       const auto id = ids ? frame.integer("id") : std::span<const std::int64_t>();
+      const kin::PairVelocities pair_velocity(frame);
       for (const auto& p : pairs) {
-        const kin::Vec3 dv = kin::pair_velocity(frame, p);
+        const kin::Vec3 dv = pair_velocity(p);
         table.cell(index).cell(ids ? id[p.i] : std::int64_t{p.i}).cell(ids ? id[p.j] : std::int64_t{p.j});
         for (int a = 0; a < frame.dim; ++a) table.cell(p.dr[a]);
         table.cell(std::sqrt(p.dr[0] * p.dr[0] + p.dr[1] * p.dr[1] + p.dr[2] * p.dr[2]));

@@ -70,9 +70,10 @@ int main(int argc, char** argv) {
         if (!frame.has(c.name)) throw kin::Error("no column '" + c.name + "' in " + (input.paths.size() == 1 ? input.paths[0] : "the input"));
         const double factor = kin::tools::unit_factor(units, frame, c.name);
         const auto& col = frame.column(c.name);
+        const auto* integers = std::get_if<std::vector<std::int64_t>>(&col.data);
+        const auto reals = integers ? std::span<const double>() : frame.real(c.name);
         for (std::size_t i = 0; i < frame.size(); ++i) {
-          const double v = factor * (col.type() == kin::ColumnType::Integer ? static_cast<double>(std::get<0>(col.data)[i])
-                                                                             : frame.real(c.name)[i]);
+          const double v = factor * (integers ? static_cast<double>((*integers)[i]) : reals[i]);
           c.moments.add(v);
           if (c.histogram) {
             c.histogram->add(v);

@@ -13,15 +13,9 @@ std::optional<double> mean_diameter(const Frame& frame) {
   return frame.meta.number("mean_diameter");
 }
 
-Vec3 pair_velocity(const Frame& frame, const NeighbourPair& p) {
+PairVelocities::PairVelocities(const Frame& frame) : dim_(frame.dim), image_vx_(frame.box.shear_velocity()) {
   const char* names[3] = {"vx", "vy", "vz"};
-  Vec3 dv{0.0, 0.0, 0.0};
-  for (int a = 0; a < frame.dim; ++a) {
-    const auto v = frame.real(names[a]);
-    dv[a] = v[p.j] - v[p.i];
-  }
-  dv[0] += image_velocity(frame.box, p);
-  return dv;
+  for (int a = 0; a < dim_; ++a) v_[a] = frame.real(names[a]);
 }
 
 }  // namespace kin

@@ -38,10 +38,7 @@ void gradients(Frame& frame, const std::vector<NeighbourPair>& pairs, const Velo
                std::vector<Eigen::Matrix<double, D, D>>& L, std::vector<std::int64_t>& count) {
   using Matrix = Eigen::Matrix<double, D, D>;
   const std::size_t n = frame.size();
-  const char* velocity[3] = {"vx", "vy", "vz"};
-  std::array<std::span<const double>, 3> v;
-  for (int a = 0; a < D; ++a) v[a] = frame.real(velocity[a]);
-  const double image_vx = frame.box.shear_velocity();
+  const PairVelocities pair_velocity(frame);
 
   // Sums over each grain's pairs, in the pair list's order (one pass, not threaded, so the
   // bits do not depend on the thread count). r (x) r and v (x) r do not change when both
@@ -50,12 +47,12 @@ void gradients(Frame& frame, const std::vector<NeighbourPair>& pairs, const Velo
   L.assign(n, Matrix::Zero());
   count.assign(n, 0);
   for (const NeighbourPair& p : pairs) {
+    const Vec3 u = pair_velocity(p);
     Eigen::Matrix<double, D, 1> r, dv;
     for (int a = 0; a < D; ++a) {
       r[a] = p.dr[a];
-      dv[a] = v[a][p.j] - v[a][p.i];
+      dv[a] = u[a];
     }
-    dv[0] += p.image_b * image_vx;
     const Matrix rr = r * r.transpose();
     const Matrix vr = dv * r.transpose();
     R[p.i] += rr;

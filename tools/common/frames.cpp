@@ -96,6 +96,15 @@ double resolve_shear_rate(Frame& frame, ShearRateOption& option, bool required) 
   return rate;
 }
 
+void add_neighbour_options(CLI::App& app, NeighbourOptions& o) {
+  app.add_option("--cutoff", o.cutoff, "Neighbour distance (default: 2 d, d the mean diameter)");
+  app.add_option("--diameter", o.diameter, "Mean grain diameter d (default: from the radius column or metadata)");
+}
+
+double resolve_cutoff(const Frame& frame, const NeighbourOptions& o) {
+  return o.cutoff > 0.0 ? o.cutoff : 2.0 * resolve_diameter(frame, o.diameter);
+}
+
 double resolve_diameter(const Frame& frame, std::optional<double> option) {
   if (option) return *option;
   if (const auto d = mean_diameter(frame)) return *d;

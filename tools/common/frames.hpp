@@ -47,4 +47,12 @@ double resolve_shear_rate(Frame& frame, ShearRateOption& option, bool required);
 // mean_diameter metadata. Returns the one to use; throws naming the options when unknown.
 double resolve_diameter(const Frame& frame, std::optional<double> option);
 
+// --cutoff and --diameter of the tools that look at neighbours: the cutoff, else 2 d.
+struct NeighbourOptions {
+  double cutoff = 0.0;
+  std::optional<double> diameter;
+};
+void add_neighbour_options(CLI::App& app, NeighbourOptions& options);
+double resolve_cutoff(const Frame& frame, const NeighbourOptions& options);
+
 }  // namespace kin::tools
