@@ -19,7 +19,7 @@ target_include_directories(kin PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(kin PROPERTIES EXPORT_NAME kin POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(kin PRIVATE Eigen3::Eigen GSL::gsl OpenMP::OpenMP_CXX PkgConfig::FFTW3)
+target_link_libraries(kin PRIVATE Eigen3::Eigen GSL::gsl fmt::fmt OpenMP::OpenMP_CXX PkgConfig::FFTW3)
 kin_set_warnings(kin)
 
 install(TARGETS kin EXPORT kinTargets

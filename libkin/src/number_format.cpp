@@ -1,14 +1,167 @@
 #include "kin/number_format.hpp"
 
 #include <array>
+#include <bit>
+#include <cmath>
+#include <cstring>
 #include <system_error>
+
+#include <fmt/format.h>
 
 namespace kin {
 
+namespace {
+
+constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+constexpr std::uint64_t kPowersOfTen[20] = {1ULL,
+                                           10ULL,
+                                           100ULL,
+                                           1000ULL,
+                                           10000ULL,
+                                           100000ULL,
+                                           1000000ULL,
+                                           10000000ULL,
+                                           100000000ULL,
+                                           1000000000ULL,
+                                           10000000000ULL,
+                                           100000000000ULL,
+                                           1000000000000ULL,
+                                           10000000000000ULL,
+                                           100000000000000ULL,
+                                           1000000000000000ULL,
+                                           10000000000000000ULL,
+                                           100000000000000000ULL,
+                                           1000000000000000000ULL,
+                                           10000000000000000000ULL};
+
+// The number of decimal digits of m > 0: log10(2) ~ 1233/4096 gives it from the bit length,
+// up to one, which a comparison settles.
+int decimal_length(std::uint64_t m) {
+  const int guess = ((64 - std::countl_zero(m)) * 1233) >> 12;
+  return guess + (m >= kPowersOfTen[guess] ? 1 : 0);
+}
+
+// The text is assembled in registers and stored in 16-byte pieces at its final place: small
+// stores read back by wide loads (a scratch buffer, memmove) stall store forwarding, and that
+// cost more than finding the digits.
+__extension__ using Chars16 = unsigned __int128;  // 16 chars, the first in the lowest byte
+static_assert(std::endian::native == std::endian::little, "the digits are laid out for a little-endian store");
+
+// The eight digits of x < 10^8 as ASCII, the first in the lowest byte: x is split into halves
+// of four digits, then of two, then one, in lanes of one word (x * 10486 >> 20 is x / 100 for
+// x < 10^4, x * 103 >> 10 is x / 10 for x < 100).
+std::uint64_t eight_digits(std::uint32_t x) {
+  std::uint64_t t = (x / 10000) | (static_cast<std::uint64_t>(x % 10000) << 32);
+  std::uint64_t high = ((t * 10486) >> 20) & 0x0000007F0000007FULL;
+  t = high | ((t - high * 100) << 16);
+  high = ((t * 103) >> 10) & 0x000F000F000F000FULL;
+  t = high | ((t - high * 10) << 8);
+  return t + 0x3030303030303030ULL;
+}
+
+// The sixteen digits of m < 10^16, zero-padded.
+Chars16 sixteen_digits(std::uint64_t m) {
+  return eight_digits(static_cast<std::uint32_t>(m / 100000000)) |
+         (static_cast<Chars16>(eight_digits(static_cast<std::uint32_t>(m % 100000000))) << 64);
+}
+
+// Stores 16 bytes at p (the chars that count, then scratch) and returns p + count.
+char* put(char* p, Chars16 chars, int count) {
+  std::memcpy(p, &chars, sizeof chars);
+  return p + count;
+}
+
+// Writes the digits of a plain number with `integer` digits before the point (0 < integer <
+// count <= 16), from `digits`, which holds count digits from its lowest byte.
+char* put_with_point(char* p, Chars16 digits, int count, int integer) {
+  const Chars16 low = (static_cast<Chars16>(1) << (8 * integer)) - 1;
+  const Chars16 text = (digits & low) | ((digits & ~low) << 8) | (static_cast<Chars16>('.') << (8 * integer));
+  if (count < 16) return put(p, text, count + 1);
+  put(p, text, 16);  // the last digit was shifted out
+  p[16] = static_cast<char>(digits >> 120);
+  return p + 17;
+}
+
+// The text std::to_chars(out, out + 32, v) writes, in less than half its time: the shortest
+// digits come from fmt's Dragonbox (its detail API: fmt's public formatting chooses between
+// plain and exponent notation by another rule), laid out as to_chars does: plain or scientific,
+// whichever is shorter, plain on a tie (the C++ standard's rule). Finite nonzero v only. Writes
+// up to 32 bytes at out (the text, at most 25 chars, then scratch) and returns the text's end.
+char* write_shortest(char* out, double v) {
+  const auto decimal = fmt::detail::dragonbox::to_decimal(v);  // v = significand * 10^exponent
+  const std::uint64_t m = decimal.significand;
+  const int e = decimal.exponent;
+  const int n = decimal_length(m);  // at most 17
+  const int x = n - 1 + e;          // the scientific exponent
+  const int sci_length = (n == 1 ? 1 : n + 1) + 2 + (x <= -100 || x >= 100 ? 3 : 2);
+  const int plain_length = e >= 0 ? n + e : (n + e > 0 ? n + 1 : 2 - e);
+  const bool plain = plain_length <= sci_length;
+  if (plain && e > 0) {
+    // Plain digits past the shortest ones cost no length, so to_chars writes the exact
+    // integer (58393917411621872, not ...870): leave those to it.
+    return std::to_chars(out, out + 32, v).ptr;
+  }
+  // The digits: a first one apart when there are 17, the others left-aligned in `rest`.
+  const bool has_lead = n == 17;
+  const char lead = static_cast<char>('0' + m / 10000000000000000ULL);
+  const int rest_count = has_lead ? 16 : n;
+  const Chars16 rest = sixteen_digits(has_lead ? m % 10000000000000000ULL : m) >> (8 * (16 - rest_count));
+  char* p = out;
+  if (v < 0) *p++ = '-';
+  // Digits contiguous from p.
+  auto put_all = [&](char* q) {
+    if (has_lead) *q++ = lead;
+    return put(q, rest, rest_count);
+  };
+  if (plain) {
+    if (e == 0) return put_all(p);
+    const int integer = n + e;
+    if (integer <= 0) {  // 0.000ddd: plain is no longer than scientific only with at most 3 zeros
+      std::memcpy(p, "0.000000", 8);
+      return put_all(p + 2 - integer);
+    }
+    if (!has_lead) return put_with_point(p, rest, n, integer);
+    *p++ = lead;
+    if (integer == 1) {
+      *p++ = '.';
+      return put(p, rest, 16);
+    }
+    return put_with_point(p, rest, 16, integer - 1);
+  }
+  if (has_lead) {
+    p[0] = lead;
+    p[1] = '.';
+    p = put(p + 2, rest, 16);
+  } else {
+    p[0] = static_cast<char>(rest);
+    p[1] = '.';
+    p = n == 1 ? p + 1 : put(p + 2, rest >> 8, n - 1);
+  }
+  *p++ = 'e';
+  *p++ = x < 0 ? '-' : '+';
+  int a = x < 0 ? -x : x;
+  if (a >= 100) {
+    *p++ = static_cast<char>('0' + a / 100);
+    a %= 100;
+  }
+  *p++ = kDigitPairs[a * 2];
+  *p++ = kDigitPairs[a * 2 + 1];
+  return p;
+}
+
+}  // namespace
+
 void append_number(std::string& out, double v) {
-  std::array<char, 32> buf;
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  out.append(buf.data(), r.ptr);
+  // Written in place at the end of out (a copy through a buffer costs a third of the time).
+  const std::size_t old_size = out.size();
+  out.resize(old_size + 32);
+  char* first = out.data() + old_size;
+  char* end = std::isfinite(v) && v != 0.0 ? write_shortest(first, v) : std::to_chars(first, first + 32, v).ptr;
+  out.resize(static_cast<std::size_t>(end - out.data()));
 }
 
 void append_number(std::string& out, std::int64_t v) {

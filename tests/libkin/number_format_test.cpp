@@ -24,6 +24,38 @@ TEST(NumberFormat, EveryDoubleRoundTripsBitForBit) {
   }
 }
 
+// append_number has its own layout of the shortest digits; it must write what std::to_chars
+// writes, byte for byte, on every kind of double: random bit patterns (subnormals, huge, tiny),
+// short decimals (what dumps hold), integers, powers of ten and the values next to them.
+TEST(NumberFormat, WritesWhatToCharsWrites) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  auto expect_same = [](double v) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    ASSERT_EQ(format_number(v), std::string(buf, r.ptr)) << std::bit_cast<std::uint64_t>(v);
+  };
+  for (int k = 0; k < 300000; ++k) {
+    expect_same(std::bit_cast<double>(rng()));
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*g", 1 + static_cast<int>(rng() % 17), normal(rng) * std::pow(10.0, static_cast<double>(rng() % 41) - 20.0));
+    expect_same(std::strtod(text, nullptr));
+    expect_same(static_cast<double>(static_cast<std::int64_t>(rng() >> (rng() % 64))));
+  }
+  for (int x = -325; x <= 310; ++x) {
+    const double p = std::pow(10.0, x);
+    for (double v : {p, std::nextafter(p, 0.0), std::nextafter(p, 1e300), 2 * p, 5 * p, 9.5 * p}) {
+      expect_same(v);
+      expect_same(-v);
+    }
+  }
+  for (double v : {std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
+                   std::numeric_limits<double>::denorm_min(), 0.0, -0.0, 1.0 / 0.0, -1.0 / 0.0,
+                   std::numeric_limits<double>::quiet_NaN(), 1e15, 1e16, 123456789012345680.0, 0.0001, 1.5e-5}) {
+    expect_same(v);
+  }
+}
+
 TEST(NumberFormat, IsShortest) {
   EXPECT_EQ(format_number(0.1), "0.1");
   EXPECT_EQ(format_number(1e-300), "1e-300");
