@@ -30,15 +30,17 @@ class ExtXyzWriter : public Writer {
   explicit ExtXyzWriter(const std::string& path) : out_(path), path_(path) {}
 
   void write(const Frame& f) override {
-    buf_.clear();
-    append_number(buf_, static_cast<std::int64_t>(f.size()));
-    buf_ += '\n';
-    std::vector<const Column*> sources;  // null: the zero z of a 2D frame
-    const std::string properties = plan(f, sources);
-    write_comment(f, properties);
-    write_rows(buf_, out_, sources, f.size(), path_, scratch_);
-    out_.write(buf_);
+    lay_out(f, [this](std::string_view bytes) { out_.write(bytes); }, scratch_);
   }
+
+  std::optional<std::string> encode(const Frame& f, std::int64_t) const override {
+    std::string text;
+    std::vector<std::string> scratch;
+    lay_out(f, [&text](std::string_view bytes) { text += bytes; }, scratch);
+    return text;
+  }
+
+  void put(std::string_view encoded) override { out_.write(encoded); }
 
   void close() override { out_.close(); }
 
@@ -46,6 +48,16 @@ class ExtXyzWriter : public Writer {
   // Properties= value and the order of fields. Columns Px Py Pz (all real) are written as one
   // 3-vector property (pos, velo, forces or P), as ASE and OVITO expect; in 2D, x y and vx vy
   // make pos and velo with a zero z.
+  void lay_out(const Frame& f, const Emit& emit, std::vector<std::string>& scratch) const {
+    std::string head;
+    append_number(head, static_cast<std::int64_t>(f.size()));
+    head += '\n';
+    std::vector<const Column*> sources;  // null: the zero z of a 2D frame
+    const std::string properties = plan(f, sources);
+    append_comment(head, f, properties);
+    write_rows(head, emit, sources, f.size(), path_, scratch);
+  }
+
   std::string plan(const Frame& f, std::vector<const Column*>& sources) const {
     std::string props;
     auto add = [&](std::string_view name, char type, int count) {
@@ -83,7 +95,7 @@ class ExtXyzWriter : public Writer {
     return props;
   }
 
-  void write_comment(const Frame& f, const std::string& properties) {
+  void append_comment(std::string& out, const Frame& f, const std::string& properties) const {
     const Box& b = f.box;
     std::string line, v;
     const Vec3& L = b.lengths;
@@ -117,13 +129,12 @@ class ExtXyzWriter : public Writer {
       }
       append_key_value(line, key, value);
     }
-    buf_ += line;
-    buf_ += '\n';
+    out += line;
+    out += '\n';
   }
 
   TextOutput out_;
   std::string path_;
-  std::string buf_;
   std::vector<std::string> scratch_;
 };
 

@@ -21,34 +21,61 @@ class LammpsDumpWriter : public Writer {
   explicit LammpsDumpWriter(const std::string& path) : out_(path), path_(path) {}
 
   void write(const Frame& f) override {
-    buf_.clear();
-    if (const std::string* units = f.meta.find("units"); units && frames_ == 0) {
-      buf_ += "ITEM: UNITS\n" + *units + "\n";
-    }
-    if (!std::isnan(f.time)) {
-      buf_ += "ITEM: TIME\n";
-      append_number(buf_, f.time);
-      buf_ += '\n';
-    }
-    buf_ += "ITEM: TIMESTEP\n";
-    append_number(buf_, f.step);
-    buf_ += "\nITEM: NUMBER OF ATOMS\n";
-    append_number(buf_, static_cast<std::int64_t>(f.size()));
-    buf_ += '\n';
-    write_box(f.box);
-    write_atoms(f);
-    out_.write(buf_);
+    lay_out(f, frames_, [this](std::string_view bytes) { out_.write(bytes); }, scratch_);
+    ++frames_;
+  }
+
+  std::optional<std::string> encode(const Frame& f, std::int64_t index) const override {
+    std::string text;
+    std::vector<std::string> scratch;
+    lay_out(f, index, [&text](std::string_view bytes) { text += bytes; }, scratch);
+    return text;
+  }
+
+  void put(std::string_view encoded) override {
+    out_.write(encoded);
     ++frames_;
   }
 
   void close() override { out_.close(); }
 
  private:
-  void write_box(const Box& b) {
+  // index: the frames written before this one (the unit style goes in the first).
+  void lay_out(const Frame& f, std::int64_t index, const Emit& emit, std::vector<std::string>& scratch) const {
+    std::string head;
+    if (const std::string* units = f.meta.find("units"); units && index == 0) {
+      head += "ITEM: UNITS\n" + *units + "\n";
+    }
+    if (!std::isnan(f.time)) {
+      head += "ITEM: TIME\n";
+      append_number(head, f.time);
+      head += '\n';
+    }
+    head += "ITEM: TIMESTEP\n";
+    append_number(head, f.step);
+    head += "\nITEM: NUMBER OF ATOMS\n";
+    append_number(head, static_cast<std::int64_t>(f.size()));
+    head += '\n';
+    append_box(head, f.box);
+    head += "ITEM: ATOMS";
+    for (const Column& c : f.columns()) {
+      if (c.name.empty() || c.name.find_first_of(" \t") != std::string::npos) {
+        throw Error(path_ + ": column name '" + c.name + "' cannot be written to a LAMMPS dump");
+      }
+      head += ' ';
+      head += c.name;
+    }
+    head += '\n';
+    std::vector<const Column*> columns;
+    for (const Column& c : f.columns()) columns.push_back(&c);
+    write_rows(head, emit, columns, f.size(), path_, scratch);
+  }
+
+  static void append_box(std::string& out, const Box& b) {
     const bool tilted = b.triclinic();
-    buf_ += tilted ? "ITEM: BOX BOUNDS xy xz yz" : "ITEM: BOX BOUNDS";
-    for (int a = 0; a < 3; ++a) buf_ += b.periodic[a] ? " pp" : " ff";
-    buf_ += '\n';
+    out += tilted ? "ITEM: BOX BOUNDS xy xz yz" : "ITEM: BOX BOUNDS";
+    for (int a = 0; a < 3; ++a) out += b.periodic[a] ? " pp" : " ff";
+    out += '\n';
     const double xmin = std::min({0.0, b.xy, b.xz, b.xy + b.xz});
     const double xmax = std::max({0.0, b.xy, b.xz, b.xy + b.xz});
     const double shift_lo[3] = {xmin, std::min(0.0, b.yz), 0.0};
@@ -56,36 +83,20 @@ class LammpsDumpWriter : public Writer {
     const double tilt[3] = {b.xy, b.xz, b.yz};
     for (int a = 0; a < 3; ++a) {
       const double m = shift_lo[a], M = shift_hi[a];
-      append_number(buf_, encode_exactly(b.lo[a] + m, b.lo[a], [m](double v) { return v - m; }));
-      buf_ += ' ';
+      append_number(out, encode_exactly(b.lo[a] + m, b.lo[a], [m](double v) { return v - m; }));
+      out += ' ';
       const double hi = b.hi(a);
-      append_number(buf_, encode_exactly(hi + M, hi, [M](double v) { return v - M; }));
+      append_number(out, encode_exactly(hi + M, hi, [M](double v) { return v - M; }));
       if (tilted) {
-        buf_ += ' ';
-        append_number(buf_, tilt[a]);
+        out += ' ';
+        append_number(out, tilt[a]);
       }
-      buf_ += '\n';
+      out += '\n';
     }
-  }
-
-  void write_atoms(const Frame& f) {
-    buf_ += "ITEM: ATOMS";
-    for (const Column& c : f.columns()) {
-      if (c.name.empty() || c.name.find_first_of(" \t") != std::string::npos) {
-        throw Error(path_ + ": column name '" + c.name + "' cannot be written to a LAMMPS dump");
-      }
-      buf_ += ' ';
-      buf_ += c.name;
-    }
-    buf_ += '\n';
-    std::vector<const Column*> columns;
-    for (const Column& c : f.columns()) columns.push_back(&c);
-    write_rows(buf_, out_, columns, f.size(), path_, scratch_);
   }
 
   TextOutput out_;
   std::string path_;
-  std::string buf_;
   std::vector<std::string> scratch_;
   std::int64_t frames_ = 0;
 };

@@ -134,6 +134,10 @@ std::unique_ptr<Reader> open_reader_from_memory(std::string bytes, std::string n
                      [&](std::string) { return make_h5md_reader_from_memory(*keep, name); });
 }
 
+std::optional<std::string> Writer::encode(const Frame&, std::int64_t) const { return std::nullopt; }
+
+void Writer::put(std::string_view) { throw Error("this format lays out no frames apart from writing them"); }
+
 std::unique_ptr<Writer> open_writer(const std::string& path, Format format) {
   switch (format) {
     case Format::LammpsDump: return make_lammps_dump_writer(path);
