@@ -30,14 +30,18 @@ class ExtXyzWriter : public Writer {
   explicit ExtXyzWriter(const std::string& path) : out_(path), path_(path) {}
 
   void write(const Frame& f) override {
-    lay_out(f, [this](std::string_view bytes) { out_.write(bytes); }, scratch_);
+    std::vector<const Column*> sources;
+    head_.clear();
+    append_head(head_, f, sources);
+    write_rows(head_, out_, sources, f.size(), path_, scratch_);
   }
 
-  std::optional<std::string> encode(const Frame& f, std::int64_t) const override {
-    std::string text;
-    std::vector<std::string> scratch;
-    lay_out(f, [&text](std::string_view bytes) { text += bytes; }, scratch);
-    return text;
+  bool encode(const Frame& f, std::int64_t, std::string& text) const override {
+    std::vector<const Column*> sources;
+    text.clear();
+    append_head(text, f, sources);
+    append_rows(text, sources, f.size(), path_);
+    return true;
   }
 
   void put(std::string_view encoded) override { out_.write(encoded); }
@@ -48,14 +52,13 @@ class ExtXyzWriter : public Writer {
   // Properties= value and the order of fields. Columns Px Py Pz (all real) are written as one
   // 3-vector property (pos, velo, forces or P), as ASE and OVITO expect; in 2D, x y and vx vy
   // make pos and velo with a zero z.
-  void lay_out(const Frame& f, const Emit& emit, std::vector<std::string>& scratch) const {
-    std::string head;
-    append_number(head, static_cast<std::int64_t>(f.size()));
-    head += '\n';
-    std::vector<const Column*> sources;  // null: the zero z of a 2D frame
+  // The count line and the comment line; sources gets the columns of the fields (null: the
+  // zero z of a 2D frame).
+  void append_head(std::string& out, const Frame& f, std::vector<const Column*>& sources) const {
+    append_number(out, static_cast<std::int64_t>(f.size()));
+    out += '\n';
     const std::string properties = plan(f, sources);
-    append_comment(head, f, properties);
-    write_rows(head, emit, sources, f.size(), path_, scratch);
+    append_comment(out, f, properties);
   }
 
   std::string plan(const Frame& f, std::vector<const Column*>& sources) const {
@@ -135,6 +138,7 @@ class ExtXyzWriter : public Writer {
 
   TextOutput out_;
   std::string path_;
+  std::string head_;
   std::vector<std::string> scratch_;
 };
 

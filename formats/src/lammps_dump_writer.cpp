@@ -21,15 +21,17 @@ class LammpsDumpWriter : public Writer {
   explicit LammpsDumpWriter(const std::string& path) : out_(path), path_(path) {}
 
   void write(const Frame& f) override {
-    lay_out(f, frames_, [this](std::string_view bytes) { out_.write(bytes); }, scratch_);
+    head_.clear();
+    append_head(head_, f, frames_);
+    write_rows(head_, out_, columns(f), f.size(), path_, scratch_);
     ++frames_;
   }
 
-  std::optional<std::string> encode(const Frame& f, std::int64_t index) const override {
-    std::string text;
-    std::vector<std::string> scratch;
-    lay_out(f, index, [&text](std::string_view bytes) { text += bytes; }, scratch);
-    return text;
+  bool encode(const Frame& f, std::int64_t index, std::string& text) const override {
+    text.clear();
+    append_head(text, f, index);
+    append_rows(text, columns(f), f.size(), path_);
+    return true;
   }
 
   void put(std::string_view encoded) override {
@@ -40,9 +42,15 @@ class LammpsDumpWriter : public Writer {
   void close() override { out_.close(); }
 
  private:
-  // index: the frames written before this one (the unit style goes in the first).
-  void lay_out(const Frame& f, std::int64_t index, const Emit& emit, std::vector<std::string>& scratch) const {
-    std::string head;
+  static std::vector<const Column*> columns(const Frame& f) {
+    std::vector<const Column*> all;
+    for (const Column& c : f.columns()) all.push_back(&c);
+    return all;
+  }
+
+  // Everything before the rows; index: the frames written before this one (the unit style
+  // goes in the first).
+  void append_head(std::string& head, const Frame& f, std::int64_t index) const {
     if (const std::string* units = f.meta.find("units"); units && index == 0) {
       head += "ITEM: UNITS\n" + *units + "\n";
     }
@@ -66,9 +74,6 @@ class LammpsDumpWriter : public Writer {
       head += c.name;
     }
     head += '\n';
-    std::vector<const Column*> columns;
-    for (const Column& c : f.columns()) columns.push_back(&c);
-    write_rows(head, emit, columns, f.size(), path_, scratch);
   }
 
   static void append_box(std::string& out, const Box& b) {
@@ -97,6 +102,7 @@ class LammpsDumpWriter : public Writer {
 
   TextOutput out_;
   std::string path_;
+  std::string head_;
   std::vector<std::string> scratch_;
   std::int64_t frames_ = 0;
 };

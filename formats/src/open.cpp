@@ -134,7 +134,7 @@ std::unique_ptr<Reader> open_reader_from_memory(std::string bytes, std::string n
                      [&](std::string) { return make_h5md_reader_from_memory(*keep, name); });
 }
 
-std::optional<std::string> Writer::encode(const Frame&, std::int64_t) const { return std::nullopt; }
+bool Writer::encode(const Frame&, std::int64_t, std::string&) const { return false; }
 
 void Writer::put(std::string_view) { throw Error("this format lays out no frames apart from writing them"); }
 

@@ -39,7 +39,7 @@ void append_row(std::string& buf, const std::vector<const Column*>& columns, std
 
 }  // namespace
 
-void write_rows(const std::string& head, const Emit& emit, const std::vector<const Column*>& columns, std::size_t n,
+void write_rows(const std::string& head, TextOutput& out, const std::vector<const Column*>& columns, std::size_t n,
                 std::string_view where, std::vector<std::string>& text) {
   // Rows are formatted in chunks, in parallel, and written in order: the bytes do not depend
   // on the thread count. Of several unwritable rows, the first chunk's error is reported.
@@ -64,10 +64,14 @@ void write_rows(const std::string& head, const Emit& emit, const std::vector<con
       if (!errors[static_cast<std::size_t>(c)].empty()) throw Error(errors[static_cast<std::size_t>(c)]);
     }
     // What came before the rows first, then the chunks as they are (no copy into head).
-    if (c0 == 0) emit(head);
-    for (std::int64_t c = 0; c < batch; ++c) emit(text[static_cast<std::size_t>(c)]);
+    if (c0 == 0) out.write(head);
+    for (std::int64_t c = 0; c < batch; ++c) out.write(text[static_cast<std::size_t>(c)]);
   }
-  if (chunks == 0) emit(head);
+  if (chunks == 0) out.write(head);
+}
+
+void append_rows(std::string& text, const std::vector<const Column*>& columns, std::size_t n, std::string_view where) {
+  for (std::size_t i = 0; i < n; ++i) append_row(text, columns, i, where);
 }
 
 }  // namespace kin::formats

@@ -1,6 +1,5 @@
 #pragma once
 // Writing one cell of a column as text, shared by the text writers.
-#include <functional>
 #include <string>
 #include <string_view>
 
@@ -16,14 +15,12 @@ namespace kin::formats {
 // back as one field).
 void append_cell(std::string& out, const Column& c, std::size_t i, std::string_view where);
 
-// Where a text writer's bytes go: its output, or a string when a frame is laid out apart
-// from writing it (Writer::encode).
-using Emit = std::function<void(std::string_view)>;
-
-// Emits head, then n rows, one space-separated field per column (a null column writes 0, the
+// Writes head, then n rows, one space-separated field per column (a null column writes 0, the
 // z of a 2D frame), formatted in chunks in parallel into scratch (kept by the caller from
 // frame to frame, so that it is allocated once), so memory stays bounded.
-void write_rows(const std::string& head, const Emit& emit, const std::vector<const Column*>& columns, std::size_t n,
+void write_rows(const std::string& head, TextOutput& out, const std::vector<const Column*>& columns, std::size_t n,
                 std::string_view where, std::vector<std::string>& scratch);
+// The same rows appended to text, on the calling thread (Writer::encode).
+void append_rows(std::string& text, const std::vector<const Column*>& columns, std::size_t n, std::string_view where);
 
 }  // namespace kin::formats

@@ -47,11 +47,11 @@ class Writer {
   virtual ~Writer() = default;  // without close(), a file being written is removed
   virtual void write(const Frame& frame) = 0;
   // Text formats can lay a frame out apart from writing it, so that a tool lays out several
-  // frames at once and puts them in order: encode() touches nothing shared (it may run on
-  // several threads at once); `index` is the number of frames written before this one. The
-  // default, for formats that cannot (H5MD), is nullopt. put() writes what encode() made, as
-  // write() would have.
-  virtual std::optional<std::string> encode(const Frame& frame, std::int64_t index) const;
+  // frames at once and puts them in order: encode() replaces `out` with the frame's bytes and
+  // touches nothing shared (it may run on several threads at once, on one thread each);
+  // `index` is the number of frames written before this one. Formats that cannot (H5MD)
+  // return false. put() writes what encode() made, as write() would have.
+  virtual bool encode(const Frame& frame, std::int64_t index, std::string& out) const;
   virtual void put(std::string_view encoded);
   // Flushes and commits: the file appears under its name only now. Throws on any I/O error
   // (a full disk is a failure, not a shorter file).
