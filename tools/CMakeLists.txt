@@ -1,6 +1,6 @@
 add_library(kin_tools_common STATIC common/cli.cpp common/frames.cpp common/table.cpp common/units.cpp)
 target_include_directories(kin_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kin_tools_common PUBLIC kin::kin kin::formats CLI11::CLI11)
+target_link_libraries(kin_tools_common PUBLIC kin::kin kin::formats CLI11::CLI11 PRIVATE OpenMP::OpenMP_CXX)
 target_compile_definitions(kin_tools_common PRIVATE KIN_VERSION="${PROJECT_VERSION}")
 kin_set_warnings(kin_tools_common)
 

@@ -1,5 +1,7 @@
 // kin-gradient: the per-grain velocity gradient of the paper's eq. (4) and its parts.
+#include <atomic>
 #include <string>
+#include <vector>
 
 #include "common/cli.hpp"
 #include "common/frames.hpp"
@@ -31,10 +33,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
-    kin::VelocityGradient gradient(options);
-    std::size_t grains = 0, too_few = 0, singular = 0;
+    std::vector<kin::VelocityGradient> gradients;  // one per thread (each keeps its buffers)
+    for (int t = 0; t < kin::tools::filter_threads(); ++t) gradients.emplace_back(options);
+    std::atomic<std::size_t> grains = 0, too_few = 0, singular = 0;
     kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) {
       kin::tools::resolve_shear_rate(frame, gdot, false);
+      auto& gradient = gradients[static_cast<std::size_t>(kin::tools::filter_thread())];
       const auto counts = gradient.apply(frame, kin::tools::resolve_cutoff(frame, neighbours));
       grains += counts.grains;
       too_few += counts.too_few_neighbours;

@@ -2,6 +2,7 @@
 // coincide.
 #include <cmath>
 #include <fstream>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,8 @@ int main(int argc, char** argv) {
     if (report == "-" && output.path == "-") {
       throw CLI::ValidationError("--report", "'-' needs the frames sent elsewhere with -o FILE");
     }
-    kin::Coincidence coincidence(names.size());
+    kin::Coincidence coincidence(names.size());  // counts: the order frames come in does not matter
+    std::mutex coincidence_lock;
     kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) {
       std::vector<std::vector<std::int8_t>> flags;
       std::vector<std::vector<bool>> valid;
@@ -51,6 +53,7 @@ int main(int argc, char** argv) {
         auto zone = frame.add_integer(names[a] + "_zone");
         for (std::size_t i = 0; i < zone.size(); ++i) zone[i] = flags[a][i];
       }
+      const std::lock_guard lock(coincidence_lock);
       coincidence.add(flags, valid);
     });
     if (report.empty()) return 0;

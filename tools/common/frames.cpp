@@ -1,8 +1,10 @@
 #include "common/frames.hpp"
 
-#include <variant>
+#include <omp.h>
 
+#include <exception>
 #include <iostream>
+#include <variant>
 
 #include "kin/affine.hpp"
 #include "kin/error.hpp"
@@ -16,27 +18,42 @@ void add_frame_input(CLI::App& app, FrameInput& input) {
   add_frames_option(app, input.frames);
 }
 
-void for_each_frame(const CLI::App& app, const FrameInput& input, const std::function<void(Frame&, std::int64_t)>& fn) {
-  for (const auto& path : input.paths) {
-    if (stdin_is_terminal_input(path)) {
-      std::cerr << app.help();
-      throw UsageShown();
+FrameSource::FrameSource(const CLI::App& app, const FrameInput& input) : app_(app), input_(input) {}
+
+FrameSource::~FrameSource() = default;
+
+bool FrameSource::next(Frame& frame) {
+  for (;;) {
+    if (!reader_) {
+      if (path_ == input_.paths.size()) return false;
+      const std::string& path = input_.paths[path_];
+      if (stdin_is_terminal_input(path)) {
+        std::cerr << app_.help();
+        throw UsageShown();
+      }
+      reader_ = formats::open_reader(path);
+      index_ = 0;
+      used_ = 0;
     }
-    auto reader = formats::open_reader(path);
-    Frame frame;
-    std::int64_t used = 0;
-    for (std::int64_t index = 0;; ++index) {
-      if (input.frames.past_end(index)) break;
-      if (!input.frames.wanted(index)) {
-        if (!reader->skip()) break;
+    while (!input_.frames.past_end(index_)) {
+      if (!input_.frames.wanted(index_++)) {
+        if (!reader_->skip()) break;
         continue;
       }
-      if (!reader->next(frame)) break;
-      fn(frame, index);
-      ++used;
+      if (!reader_->next(frame)) break;
+      ++used_;
+      return true;
     }
-    if (used == 0) throw Error(reader->name() + ": no frames" + (index_selection(input.frames) ? " selected" : ""));
+    if (used_ == 0) throw Error(reader_->name() + ": no frames" + (index_selection(input_.frames) ? " selected" : ""));
+    reader_.reset();
+    ++path_;
   }
+}
+
+void for_each_frame(const CLI::App& app, const FrameInput& input, const std::function<void(Frame&, std::int64_t)>& fn) {
+  FrameSource source(app, input);
+  Frame frame;
+  while (source.next(frame)) fn(frame, source.index());
 }
 
 bool index_selection(const FrameSelection& s) { return s.first != 0 || s.last || s.step != 1; }
@@ -47,6 +64,104 @@ void add_frame_output(CLI::App& app, FrameOutput& output) {
                  "names the format");
 }
 
+namespace {
+
+// Frames below this many grains go several at a time, one per thread (filter_frames).
+constexpr std::size_t kSmallFrame = 200000;
+
+// One small frame on its way through a filter: fn and the layout of its text run as a task,
+// the writing in input order on the thread that reads.
+struct FrameSlot {
+  Frame frame;
+  std::string text;
+  bool encoded = false;
+  std::exception_ptr error;
+};
+
+// The thread that reads hands each frame to a task (fn, then the writer's layout), reading
+// the next ones meanwhile; when `slots` frames are out it waits for them (running tasks
+// itself) and writes them in order. An error in a frame is raised after the frames before
+// it are written, as one frame at a time would.
+void pipeline_frames(FrameSource& source, Frame& first, formats::Writer& writer, const std::function<void(Frame&)>& fn,
+                     std::size_t slots) {
+  std::vector<FrameSlot> slot(slots);
+  std::exception_ptr failure;
+  std::int64_t written = 0;
+  std::size_t held = 0;
+  // Writes the held frames in order, stopping at the first error.
+  auto write_held = [&] {
+    for (std::size_t k = 0; k < held && !failure; ++k) {
+      FrameSlot& s = slot[k];
+      if (s.error) {
+        failure = s.error;
+        break;
+      }
+      try {
+        if (s.encoded) {
+          writer.put(s.text);
+        } else {
+          writer.write(s.frame);  // a format that lays out nothing apart (H5MD)
+        }
+        ++written;
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    }
+    held = 0;
+  };
+#pragma omp parallel
+#pragma omp single
+  {
+    Frame* incoming = &first;
+    Frame recycled;
+    try {
+      for (;;) {
+        FrameSlot* s = &slot[held];
+        std::swap(s->frame, *incoming);  // the reader refills the slot's old frame next
+        s->error = nullptr;
+        const std::int64_t index = written + static_cast<std::int64_t>(held);
+        ++held;
+#pragma omp task firstprivate(s, index) shared(writer, fn)
+        {
+          try {
+            fn(s->frame);
+            // Laid out in a string of this task's own: the slots sit side by side, and
+            // appending to two in one cache line from two threads would serialise the appends.
+            std::string text = std::move(s->text);
+            s->encoded = writer.encode(s->frame, index, text);
+            s->text = std::move(text);
+          } catch (...) {
+            s->error = std::current_exception();
+          }
+        }
+        if (held == slots) {
+#pragma omp taskwait
+          write_held();
+          if (failure) break;
+        }
+        incoming = &recycled;
+        if (!source.next(recycled)) break;
+      }
+    } catch (...) {
+      failure = std::current_exception();  // the reader's; the frames before it go first
+#pragma omp taskwait
+      const auto read_error = failure;
+      failure = nullptr;
+      write_held();
+      if (!failure) failure = read_error;
+    }
+#pragma omp taskwait
+    write_held();
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace
+
+int filter_threads() { return omp_get_max_threads(); }
+
+int filter_thread() { return omp_get_thread_num(); }
+
 void filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
                    const std::function<void(Frame&)>& fn) {
   std::optional<formats::Format> format = formats::Format::ExtXyz;
@@ -54,13 +169,20 @@ void filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutp
     format = formats::format_from_extension(output.path);
     if (!format) throw CLI::ValidationError("--output", "cannot tell the format of '" + output.path + "' from its extension");
   }
-  std::unique_ptr<formats::Writer> writer;
-  for_each_frame(app, input, [&](Frame& frame, std::int64_t) {
-    fn(frame);
-    if (!writer) writer = formats::open_writer(output.path, *format);
-    writer->write(frame);
-  });
-  if (writer) writer->close();
+  FrameSource source(app, input);
+  Frame frame;
+  if (!source.next(frame)) return;
+  auto writer = formats::open_writer(output.path, *format);
+  const int threads = filter_threads();
+  if (threads > 1 && frame.size() < kSmallFrame) {
+    pipeline_frames(source, frame, *writer, fn, 4 * static_cast<std::size_t>(threads));
+  } else {
+    do {
+      fn(frame);
+      writer->write(frame);
+    } while (source.next(frame));
+  }
+  writer->close();
 }
 
 void add_shear_rate_option(CLI::App& app, ShearRateOption& option) {
@@ -91,10 +213,7 @@ double resolve_shear_rate(Frame& frame, ShearRateOption& option, bool required) 
     source = "none (no Lees-Edwards shear in the frames)";
   }
   frame.box.shear_rate = rate;
-  if (!option.said) {
-    info("shear rate: " + source);
-    option.said = true;
-  }
+  if (!option.said.exchange(true)) info("shear rate: " + source);
   return rate;
 }
 

@@ -2,6 +2,7 @@
 // The frame loop shared by the tools: inputs (default "-"), --frames selection, an optional
 // frame stream out (-o, default stdout as extended XYZ), and the physical options several
 // tools take (--diameter, --gdot).
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -19,26 +20,52 @@ struct FrameInput {
 };
 void add_frame_input(CLI::App& app, FrameInput& input);
 
-// Calls fn for each selected frame of every input, in order, with its index in its file.
-// Prints usage instead of waiting on a terminal; an input without a single frame is an error.
+// The selected frames of every input, in order, one at a time. Prints usage instead of
+// waiting on a terminal; an input without a single frame is an error.
+class FrameSource {
+ public:
+  FrameSource(const CLI::App& app, const FrameInput& input);
+  ~FrameSource();
+  // Reads the next selected frame into frame; false after the last one.
+  bool next(Frame& frame);
+  std::int64_t index() const { return index_ - 1; }  // the last frame's index in its file
+
+ private:
+  const CLI::App& app_;
+  const FrameInput& input_;
+  std::size_t path_ = 0;
+  std::unique_ptr<formats::Reader> reader_;
+  std::int64_t index_ = 0;
+  std::int64_t used_ = 0;
+};
+
+// Calls fn for each frame of a FrameSource, with its index in its file.
 void for_each_frame(const CLI::App& app, const FrameInput& input, const std::function<void(Frame&, std::int64_t)>& fn);
 bool index_selection(const FrameSelection& s);  // whether --frames narrows anything
 
 // A filter tool: read frames, let fn add columns, write them on (extended XYZ to stdout by
-// default, or -o FILE in the format its extension says).
+// default, or -o FILE in the format its extension says), in input order.
+// Frames of fewer than a few hundred thousand grains go several at a time, fn and the layout
+// of the text of each on one thread: inside one small frame, threads spend much of their
+// time waiting on each other. So fn runs on several frames at once: what it keeps from frame
+// to frame must be per thread (filter_thread() indexes it), atomic or behind a lock, and
+// what it says once must be said once under that. A bigger frame goes alone, with every
+// thread inside fn and the writer. The output is the same either way.
 struct FrameOutput {
   std::string path = "-";
 };
 void add_frame_output(CLI::App& app, FrameOutput& output);
 void filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
                    const std::function<void(Frame&)>& fn);
+int filter_threads();  // the most threads that run fn at once
+int filter_thread();   // which of them runs this call, from 0
 
 // --gdot VALUE|auto: the shear rate, else the frame's Lees-Edwards shear rate. Sets the box's
 // shear rate to the one used and says once on stderr where it came from. Throws when none is
 // known and the box is tilted or required is set.
 struct ShearRateOption {
   std::string value;  // "", a number, or "auto"
-  bool said = false;
+  std::atomic<bool> said = false;
 };
 void add_shear_rate_option(CLI::App& app, ShearRateOption& option);
 double resolve_shear_rate(Frame& frame, ShearRateOption& option, bool required);
