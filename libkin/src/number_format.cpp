@@ -12,6 +12,10 @@ namespace kin {
 
 namespace {
 
+// Powers of ten that are exact doubles.
+constexpr double kExactPowers[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                     1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
 constexpr char kDigitPairs[] =
     "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
@@ -91,12 +95,57 @@ char* put_with_point(char* p, Chars16 digits, int count, int integer) {
 // plain and exponent notation by another rule), laid out as to_chars does: plain or scientific,
 // whichever is shorter, plain on a tie (the C++ standard's rule). Finite nonzero v only. Writes
 // up to 32 bytes at out (the text, at most 25 chars, then scratch) and returns the text's end.
+// The shortest digits of v when it has at most eight significant ones (what "%g" and most
+// dumps hold), in a fraction of Dragonbox's time: m = round(|v| 10^(7-x)), x the decimal
+// exponent, is the only candidate of eight digits (the values that read back as v span far
+// less than 1 there), and one correctly rounded division checks that it reads back as v;
+// any shorter form of v is m without its trailing zeros. False when v has more digits, or
+// when |v| is outside [1e-15, 1e8), where 10^(7-x) is not an exact double.
+bool eight_digit_decimal(double v, std::uint64_t& digits, int& count, int& exponent) {
+  const double a = std::fabs(v);
+  const int e2 = static_cast<int>(std::bit_cast<std::uint64_t>(a) >> 52) - 1023;  // 2^e2 <= a < 2^(e2+1)
+  int x = (e2 * 78913) >> 18;  // floor(e2 log10 2): 10^x <= a < 2 10^(x+1)
+  if (x < -15 || x > 7) return false;
+  double scaled = a * kExactPowers[7 - x];
+  if (scaled >= 1e8) {
+    if (++x > 7) return false;
+    scaled = a * kExactPowers[7 - x];
+  }
+  const auto m = static_cast<std::uint64_t>(scaled + 0.5);
+  if (m < 10000000 || m >= 100000000 || static_cast<double>(m) / kExactPowers[7 - x] != a) return false;
+  digits = eight_digits(static_cast<std::uint32_t>(m));
+  const int trailing_zeros = std::countl_zero(digits ^ 0x3030303030303030ULL) / 8;  // '0's at the end
+  count = 8 - trailing_zeros;
+  exponent = x - 7 + trailing_zeros;
+  return true;
+}
+
+// The text std::to_chars(out, out + 32, v) writes, in less than half its time: the shortest
+// digits (eight_digit_decimal, else fmt's Dragonbox through its detail API: fmt's public
+// formatting chooses between plain and exponent notation by another rule), laid out as
+// to_chars does: plain or scientific, whichever is shorter, plain on a tie (the C++ standard's
+// rule). Finite nonzero v only. Writes up to 32 bytes at out (the text, at most 25 chars, then
+// scratch) and returns the text's end.
 char* write_shortest(char* out, double v) {
-  const auto decimal = fmt::detail::dragonbox::to_decimal(v);  // v = significand * 10^exponent
-  const std::uint64_t m = decimal.significand;
-  const int e = decimal.exponent;
-  const int n = decimal_length(m);  // at most 17
-  const int x = n - 1 + e;          // the scientific exponent
+  // The digits: a first one apart when there are 17, the others left-aligned in `rest`.
+  int n, e;
+  bool has_lead = false;
+  char lead = 0;
+  Chars16 rest;
+  std::uint64_t eight;
+  if (eight_digit_decimal(v, eight, n, e)) {
+    rest = eight;
+  } else {
+    const auto decimal = fmt::detail::dragonbox::to_decimal(v);  // v = significand * 10^exponent
+    const std::uint64_t m = decimal.significand;
+    e = decimal.exponent;
+    n = decimal_length(m);  // at most 17
+    has_lead = n == 17;
+    lead = static_cast<char>('0' + m / 10000000000000000ULL);
+    rest = has_lead ? sixteen_digits(m % 10000000000000000ULL) : sixteen_digits(m) >> (8 * (16 - n));
+  }
+  const int rest_count = has_lead ? 16 : n;
+  const int x = n - 1 + e;  // the scientific exponent
   const int sci_length = (n == 1 ? 1 : n + 1) + 2 + (x <= -100 || x >= 100 ? 3 : 2);
   const int plain_length = e >= 0 ? n + e : (n + e > 0 ? n + 1 : 2 - e);
   const bool plain = plain_length <= sci_length;
@@ -105,11 +154,6 @@ char* write_shortest(char* out, double v) {
     // integer (58393917411621872, not ...870): leave those to it.
     return std::to_chars(out, out + 32, v).ptr;
   }
-  // The digits: a first one apart when there are 17, the others left-aligned in `rest`.
-  const bool has_lead = n == 17;
-  const char lead = static_cast<char>('0' + m / 10000000000000000ULL);
-  const int rest_count = has_lead ? 16 : n;
-  const Chars16 rest = sixteen_digits(has_lead ? m % 10000000000000000ULL : m) >> (8 * (16 - rest_count));
   char* p = out;
   if (v < 0) *p++ = '-';
   // Digits contiguous from p.
@@ -178,9 +222,6 @@ std::string format_number(double v) {
 
 namespace {
 
-// Powers of ten that are exact doubles.
-constexpr double kExactPowers[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                     1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
 bool is_blank(char c) { return c == ' ' || c == '\t'; }
 

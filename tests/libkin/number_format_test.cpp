@@ -42,6 +42,13 @@ TEST(NumberFormat, WritesWhatToCharsWrites) {
     expect_same(std::strtod(text, nullptr));
     expect_same(static_cast<double>(static_cast<std::int64_t>(rng() >> (rng() % 64))));
   }
+  // Decimals of up to eight digits (a fast path of their own) and the values next to them.
+  for (int k = 0; k < 200000; ++k) {
+    const double m = static_cast<double>(rng() % 100000000);
+    const int x = static_cast<int>(rng() % 32) - 23;
+    const double v = x < 0 ? m / std::pow(10.0, -x) : m * std::pow(10.0, x);
+    for (double u : {v, std::nextafter(v, 0.0), std::nextafter(v, 1e300)}) expect_same(u);
+  }
   for (int x = -325; x <= 310; ++x) {
     const double p = std::pow(10.0, x);
     for (double v : {p, std::nextafter(p, 0.0), std::nextafter(p, 1e300), 2 * p, 5 * p, 9.5 * p}) {
@@ -51,7 +58,8 @@ TEST(NumberFormat, WritesWhatToCharsWrites) {
   }
   for (double v : {std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
                    std::numeric_limits<double>::denorm_min(), 0.0, -0.0, 1.0 / 0.0, -1.0 / 0.0,
-                   std::numeric_limits<double>::quiet_NaN(), 1e15, 1e16, 123456789012345680.0, 0.0001, 1.5e-5}) {
+                   std::numeric_limits<double>::quiet_NaN(), 1e15, 1e16, 123456789012345680.0, 0.0001, 1.5e-5,
+                   99999999.0, 99999999.5, 100000000.0, 1e-15, 9.9999999e-16, 1.0000001e-15, 12345678.0}) {
     expect_same(v);
   }
 }
