@@ -1,5 +1,7 @@
 #include "kin/neighbours.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -185,16 +187,10 @@ const std::vector<NeighbourPair>& NeighbourSearch::find(const Box& box, int dim,
   const auto& cells = cells_;
   const auto stencil = half_stencil(dim);
   const double cut2 = cut2_;
-  // One slab of cells (fixed c2, c1) per task; slabs are joined in order, so the pair order
-  // does not depend on the thread count.
-  const int slabs = cells[1] * cells[2];
-  found_.resize(static_cast<std::size_t>(slabs));
-  for (auto& f : found_) f.clear();
+  // One slab of cells (fixed c2, c1) at a time: its pairs, home cell by home cell.
   const std::uint32_t* start = start_.data();
-#pragma omp parallel for schedule(dynamic, 4)
-  for (int slab = 0; slab < slabs; ++slab) {
+  auto slab_pairs = [&](int slab, std::vector<NeighbourPair>& out) {
     const int c1 = slab % cells[1], c2 = slab / cells[1];
-    auto& out = found_[static_cast<std::size_t>(slab)];
     for (int c0 = 0; c0 < cells[0]; ++c0) {
       const std::uint32_t home = static_cast<std::uint32_t>((c2 * cells[1] + c1) * cells[0] + c0);
       const std::uint32_t begin_i = start[home], end_i = start[home + 1];
@@ -218,10 +214,21 @@ const std::vector<NeighbourPair>& NeighbourSearch::find(const Box& box, int dim,
         }
       }
     }
+  };
+  const int slabs = cells[1] * cells[2];
+  pairs_.clear();
+  if (omp_get_max_threads() == 1 || omp_in_parallel()) {
+    // One thread (the tools run small frames one per thread): straight into the list.
+    for (int slab = 0; slab < slabs; ++slab) slab_pairs(slab, pairs_);
+    return pairs_;
   }
+  // Slabs in parallel, joined in order, so the pair order does not depend on the thread count.
+  found_.resize(static_cast<std::size_t>(slabs));
+  for (auto& f : found_) f.clear();
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int slab = 0; slab < slabs; ++slab) slab_pairs(slab, found_[static_cast<std::size_t>(slab)]);
   std::size_t total = 0;
   for (const auto& f : found_) total += f.size();
-  pairs_.clear();
   pairs_.reserve(total);
   for (const auto& f : found_) pairs_.insert(pairs_.end(), f.begin(), f.end());
   return pairs_;
