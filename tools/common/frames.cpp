@@ -78,36 +78,37 @@ struct FrameSlot {
   std::exception_ptr error;
 };
 
-// The thread that reads hands each frame to a task (fn, then the writer's layout), reading
-// the next ones meanwhile; when `slots` frames are out it waits for them (running tasks
-// itself) and writes them in order. An error in a frame is raised after the frames before
-// it are written, as one frame at a time would.
+// The thread that reads hands each frame to a task (fn, then the writer's layout) and reads
+// on; with `slots` frames out, it waits for the oldest (running tasks itself meanwhile) and
+// writes it. So frames are written in order, and an error in a frame is raised after the
+// frames before it are written, as one frame at a time would.
 void pipeline_frames(FrameSource& source, Frame& first, formats::Writer& writer, const std::function<void(Frame&)>& fn,
                      std::size_t slots) {
   std::vector<FrameSlot> slot(slots);
+  std::vector<char> done(slots);  // what a slot's task and the wait for it depend on
   std::exception_ptr failure;
-  std::int64_t written = 0;
-  std::size_t held = 0;
-  // Writes the held frames in order, stopping at the first error.
-  auto write_held = [&] {
-    for (std::size_t k = 0; k < held && !failure; ++k) {
-      FrameSlot& s = slot[k];
-      if (s.error) {
-        failure = s.error;
-        break;
-      }
-      try {
-        if (s.encoded) {
-          writer.put(s.text);
-        } else {
-          writer.write(s.frame);  // a format that lays out nothing apart (H5MD)
-        }
-        ++written;
-      } catch (...) {
-        failure = std::current_exception();
-      }
+  std::int64_t taken = 0, written = 0;
+  // Waits for the oldest frame out, and writes it unless it or an earlier one failed.
+  auto write_oldest = [&] {
+    const auto k = static_cast<std::size_t>(written % static_cast<std::int64_t>(slots));
+    [[maybe_unused]] char* token = &done[k];  // GCC 12 does not count a use in a depend clause
+#pragma omp taskwait depend(inout : token[0])
+    FrameSlot& s = slot[k];
+    ++written;
+    if (failure) return;
+    if (s.error) {
+      failure = s.error;
+      return;
     }
-    held = 0;
+    try {
+      if (s.encoded) {
+        writer.put(s.text);
+      } else {
+        writer.write(s.frame);  // a format that lays out nothing apart (H5MD)
+      }
+    } catch (...) {
+      failure = std::current_exception();
+    }
   };
 #pragma omp parallel
 #pragma omp single
@@ -116,12 +117,15 @@ void pipeline_frames(FrameSource& source, Frame& first, formats::Writer& writer,
     Frame recycled;
     try {
       for (;;) {
-        FrameSlot* s = &slot[held];
+        if (taken - written == static_cast<std::int64_t>(slots)) write_oldest();
+        if (failure) break;
+        const auto k = static_cast<std::size_t>(taken % static_cast<std::int64_t>(slots));
+        FrameSlot* s = &slot[k];
         std::swap(s->frame, *incoming);  // the reader refills the slot's old frame next
         s->error = nullptr;
-        const std::int64_t index = written + static_cast<std::int64_t>(held);
-        ++held;
-#pragma omp task firstprivate(s, index) shared(writer, fn)
+        [[maybe_unused]] char* token = &done[k];
+        const std::int64_t index = taken++;
+#pragma omp task firstprivate(s, index, token) shared(writer, fn) depend(out : token[0])
         {
           try {
             fn(s->frame);
@@ -134,24 +138,16 @@ void pipeline_frames(FrameSource& source, Frame& first, formats::Writer& writer,
             s->error = std::current_exception();
           }
         }
-        if (held == slots) {
-#pragma omp taskwait
-          write_held();
-          if (failure) break;
-        }
         incoming = &recycled;
         if (!source.next(recycled)) break;
       }
     } catch (...) {
-      failure = std::current_exception();  // the reader's; the frames before it go first
-#pragma omp taskwait
-      const auto read_error = failure;
-      failure = nullptr;
-      write_held();
+      // The reader's error: the frames before it go first (or their own error, which comes first).
+      const auto read_error = std::current_exception();
+      while (written < taken) write_oldest();
       if (!failure) failure = read_error;
     }
-#pragma omp taskwait
-    write_held();
+    while (written < taken) write_oldest();
   }
   if (failure) std::rethrow_exception(failure);
 }
