@@ -35,7 +35,8 @@ std::array<double, 3> face_distances(const Box& box, int dim) {
 std::vector<NeighbourPair> find_pairs(const Box& box, int dim, std::span<const double> x, std::span<const double> y,
                                       std::span<const double> z, double cutoff) {
   NeighbourSearch search;
-  return search.find(box, dim, x, y, z, cutoff);
+  const auto pairs = search.find(box, dim, x, y, z, cutoff);
+  return {pairs.begin(), pairs.end()};
 }
 
 // Half stencil: each pair of neighbouring cells (with the shift between them) is visited
@@ -54,13 +55,28 @@ std::vector<NeighbourSearch::Stencil> NeighbourSearch::half_stencil(int dim) {
   return stencil;
 }
 
+NeighbourPair* NeighbourSearch::PairList::room_for(std::size_t more) {
+  if (size + more > capacity) {
+    const std::size_t grown = std::max(2 * capacity, size + more);
+    auto bigger = std::make_unique_for_overwrite<NeighbourPair[]>(grown);
+    std::copy(data.get(), data.get() + size, bigger.get());
+    data = std::move(bigger);
+    capacity = grown;
+  }
+  return data.get() + size;
+}
+
 // The pairs between the particles of two cells, j's cell displaced by `offset` (a sum of box
-// vectors, shift_b of them along b). Templated on the dimension so that the 2D inner loop
-// touches two coordinates only; pointers are local so that the loop keeps them in registers.
+// vectors, shift_b of them along b), written from out on; returns the new end. Templated on
+// the dimension so that the 2D inner loop touches two coordinates only; pointers are local so
+// that the loop keeps them in registers. No branch on the data: every candidate is written
+// (with i < j, the mirror pair when the cell order has them the other way) and the end moves
+// on only for those in reach. At granular densities a third of the candidates are, and the
+// branches this replaces were mispredicted often enough to cost more than the writes.
 template <int D>
-void NeighbourSearch::cell_pairs(std::vector<NeighbourPair>& out, std::uint32_t begin_i, std::uint32_t end_i,
-                                 std::uint32_t begin_j, std::uint32_t end_j, const Vec3& offset, int shift_b,
-                                 double cut2) const {
+NeighbourPair* NeighbourSearch::cell_pairs(NeighbourPair* out, std::uint32_t begin_i, std::uint32_t end_i,
+                                           std::uint32_t begin_j, std::uint32_t end_j, const Vec3& offset, int shift_b,
+                                           double cut2) const {
   const double* sx = sx_.data();
   const double* sy = sy_.data();
   const double* sz = sz_.data();
@@ -69,20 +85,21 @@ void NeighbourSearch::cell_pairs(std::vector<NeighbourPair>& out, std::uint32_t 
   const bool same_cell = begin_i == begin_j;
   for (std::uint32_t pi = begin_i; pi < end_i; ++pi) {
     const double xi = sx[pi], yi = sy[pi], zi = D == 3 ? sz[pi] : 0.0;
+    const std::uint32_t oi = order[pi];
+    const int image_i = shift_b + image_y[pi];
     for (std::uint32_t pj = same_cell ? pi + 1 : begin_j; pj < end_j; ++pj) {
       const double dx = sx[pj] + offset[0] - xi;
       const double dy = sy[pj] + offset[1] - yi;
       const double dz = D == 3 ? sz[pj] + offset[2] - zi : 0.0;
-      if (dx * dx + dy * dy + dz * dz >= cut2) continue;
-      std::uint32_t i = order[pi], j = order[pj];
-      int image = shift_b - image_y[pj] + image_y[pi];
-      if (j < i) {  // report with i < j: the mirror pair
-        out.push_back({j, i, {-dx, -dy, -dz}, -image});
-      } else {
-        out.push_back({i, j, {dx, dy, dz}, image});
-      }
+      const std::uint32_t oj = order[pj];
+      const int image = image_i - image_y[pj];
+      const bool flip = oj < oi;
+      const double sign = flip ? -1.0 : 1.0;
+      *out = {flip ? oj : oi, flip ? oi : oj, {sign * dx, sign * dy, sign * dz}, flip ? -image : image};
+      out += dx * dx + dy * dy + dz * dz < cut2;
     }
   }
+  return out;
 }
 
 void NeighbourSearch::build(const Box& box, int dim, std::span<const double> x, std::span<const double> y,
@@ -180,58 +197,59 @@ bool NeighbourSearch::stencil_cell(const std::array<int, 3>& home, const int (&d
   return true;
 }
 
-const std::vector<NeighbourPair>& NeighbourSearch::find(const Box& box, int dim, std::span<const double> x,
-                                                        std::span<const double> y, std::span<const double> z,
-                                                        double cutoff) {
+std::span<const NeighbourPair> NeighbourSearch::find(const Box& box, int dim, std::span<const double> x,
+                                                    std::span<const double> y, std::span<const double> z,
+                                                    double cutoff) {
   build(box, dim, x, y, z, cutoff);
   const auto& cells = cells_;
   const auto stencil = half_stencil(dim);
   const double cut2 = cut2_;
   // One slab of cells (fixed c2, c1) at a time: its pairs, home cell by home cell.
   const std::uint32_t* start = start_.data();
-  auto slab_pairs = [&](int slab, std::vector<NeighbourPair>& out) {
+  auto slab_pairs = [&](int slab, PairList& out) {
     const int c1 = slab % cells[1], c2 = slab / cells[1];
     for (int c0 = 0; c0 < cells[0]; ++c0) {
       const std::uint32_t home = static_cast<std::uint32_t>((c2 * cells[1] + c1) * cells[0] + c0);
       const std::uint32_t begin_i = start[home], end_i = start[home + 1];
       if (begin_i == end_i) continue;
       const Vec3 no_offset{0.0, 0.0, 0.0};
-      if (dim == 2) {
-        cell_pairs<2>(out, begin_i, end_i, begin_i, end_i, no_offset, 0, cut2);
-      } else {
-        cell_pairs<3>(out, begin_i, end_i, begin_i, end_i, no_offset, 0, cut2);
-      }
+      const std::size_t count_i = end_i - begin_i;
+      NeighbourPair* end = out.room_for(count_i * count_i);
+      end = dim == 2 ? cell_pairs<2>(end, begin_i, end_i, begin_i, end_i, no_offset, 0, cut2)
+                     : cell_pairs<3>(end, begin_i, end_i, begin_i, end_i, no_offset, 0, cut2);
+      out.size = static_cast<std::size_t>(end - out.data.get());
       for (const auto& st : stencil) {
         std::uint32_t other;
         Vec3 offset;
         int shift_b;
         if (!stencil_cell({c0, c1, c2}, st.d, other, offset, shift_b)) continue;
-        if (start[other] == start[other + 1]) continue;
-        if (dim == 2) {
-          cell_pairs<2>(out, begin_i, end_i, start[other], start[other + 1], offset, shift_b, cut2);
-        } else {
-          cell_pairs<3>(out, begin_i, end_i, start[other], start[other + 1], offset, shift_b, cut2);
-        }
+        const std::uint32_t begin_j = start[other], end_j = start[other + 1];
+        if (begin_j == end_j) continue;
+        end = out.room_for(count_i * (end_j - begin_j));
+        end = dim == 2 ? cell_pairs<2>(end, begin_i, end_i, begin_j, end_j, offset, shift_b, cut2)
+                       : cell_pairs<3>(end, begin_i, end_i, begin_j, end_j, offset, shift_b, cut2);
+        out.size = static_cast<std::size_t>(end - out.data.get());
       }
     }
   };
   const int slabs = cells[1] * cells[2];
-  pairs_.clear();
+  pairs_.size = 0;
   if (omp_get_max_threads() == 1 || omp_in_parallel()) {
     // One thread (the tools run small frames one per thread): straight into the list.
     for (int slab = 0; slab < slabs; ++slab) slab_pairs(slab, pairs_);
-    return pairs_;
+    return {pairs_.data.get(), pairs_.size};
   }
   // Slabs in parallel, joined in order, so the pair order does not depend on the thread count.
   found_.resize(static_cast<std::size_t>(slabs));
-  for (auto& f : found_) f.clear();
+  for (auto& f : found_) f.size = 0;
 #pragma omp parallel for schedule(dynamic, 4)
   for (int slab = 0; slab < slabs; ++slab) slab_pairs(slab, found_[static_cast<std::size_t>(slab)]);
   std::size_t total = 0;
-  for (const auto& f : found_) total += f.size();
-  pairs_.reserve(total);
-  for (const auto& f : found_) pairs_.insert(pairs_.end(), f.begin(), f.end());
-  return pairs_;
+  for (const auto& f : found_) total += f.size;
+  NeighbourPair* end = pairs_.room_for(total);
+  for (const auto& f : found_) end = std::copy(f.data.get(), f.data.get() + f.size, end);
+  pairs_.size = total;
+  return {pairs_.data.get(), pairs_.size};
 }
 
 }  // namespace kin

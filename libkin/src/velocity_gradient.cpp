@@ -33,7 +33,7 @@ std::pair<double, double> eigen_range(const Eigen::Matrix3d& R) {
 }
 
 template <int D>
-void gradients(Frame& frame, const std::vector<NeighbourPair>& pairs, const VelocityGradientOptions& o,
+void gradients(Frame& frame, std::span<const NeighbourPair> pairs, const VelocityGradientOptions& o,
                VelocityGradientCounts& counts, std::vector<Eigen::Matrix<double, D, D>>& R,
                std::vector<Eigen::Matrix<double, D, D>>& L, std::vector<std::int64_t>& count) {
   using Matrix = Eigen::Matrix<double, D, D>;
@@ -151,7 +151,7 @@ VelocityGradientCounts VelocityGradient::apply(Frame& frame, double cutoff_overr
   counts.cutoff = cutoff;
   const auto z = frame.dim == 3 ? frame.real("z") : std::span<const double>();
   Workspace& w = *work_;
-  const auto& pairs = w.search.find(frame.box, frame.dim, frame.real("x"), frame.real("y"), z, cutoff);
+  const auto pairs = w.search.find(frame.box, frame.dim, frame.real("x"), frame.real("y"), z, cutoff);
   if (frame.dim == 2) {
     gradients<2>(frame, pairs, options_, counts, w.R2, w.L2, w.count);
   } else {

@@ -316,15 +316,14 @@ void Simulation::rebuild() {
   }
   sort_spatially();
   const double reach = 2.0 * max_radius_ + options_.skin;
-  const std::vector<NeighbourPair>* found_pairs = nullptr;
+  std::span<const NeighbourPair> found;
   try {
-    found_pairs = &search_.find(box_, 2, p_.x, p_.y, {}, reach);
+    found = search_.find(box_, 2, p_.x, p_.y, {}, reach);
   } catch (const Error&) {
     throw Error("the box (" + std::to_string(box_.length(0)) + " x " + std::to_string(box_.length(1)) +
                 ") is too small for grains of radius up to " + std::to_string(max_radius_) +
                 ": it must be over twice the contact reach " + std::to_string(reach) + " across");
   }
-  const std::vector<NeighbourPair>& found = *found_pairs;
 
   // The old contacts by their first grain, to carry their histories over (by grain pair: a
   // pair has one image in reach, the box being more than twice the reach across).

@@ -4,6 +4,7 @@
 // coordinates: O(N) per frame.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -25,8 +26,8 @@ struct NeighbourPair {
 class NeighbourSearch {
  public:
   // See find_pairs; the result stays valid until the next call.
-  const std::vector<NeighbourPair>& find(const Box& box, int dim, std::span<const double> x, std::span<const double> y,
-                                         std::span<const double> z, double cutoff);
+  std::span<const NeighbourPair> find(const Box& box, int dim, std::span<const double> x, std::span<const double> y,
+                                      std::span<const double> z, double cutoff);
 
   // The cell list alone (find's first stage, on its own for benchmarks); same arguments and
   // errors as find_pairs.
@@ -41,16 +42,23 @@ class NeighbourSearch {
   // vectors that is; false when it lies beyond a non-periodic face.
   bool stencil_cell(const std::array<int, 3>& home, const int (&d)[3], std::uint32_t& other, Vec3& offset,
                     int& shift_b) const;
+  // Pairs go to a list that grows without initialising its elements: the candidates are
+  // written whether or not they are in reach, and only the ones in reach are kept.
+  struct PairList {
+    std::unique_ptr<NeighbourPair[]> data;
+    std::size_t size = 0, capacity = 0;
+    NeighbourPair* room_for(std::size_t more);  // the end, with room for `more` after it
+  };
   template <int D>
-  void cell_pairs(std::vector<NeighbourPair>& out, std::uint32_t begin_i, std::uint32_t end_i, std::uint32_t begin_j,
-                  std::uint32_t end_j, const Vec3& offset, int shift_b, double cut2) const;
+  NeighbourPair* cell_pairs(NeighbourPair* out, std::uint32_t begin_i, std::uint32_t end_i, std::uint32_t begin_j,
+                            std::uint32_t end_j, const Vec3& offset, int shift_b, double cut2) const;
 
   std::vector<Vec3> r_;
   std::vector<int> image_y_, sorted_image_y_;
   std::vector<double> sx_, sy_, sz_;
   std::vector<std::uint32_t> cell_of_, start_, order_, fill_;
-  std::vector<std::vector<NeighbourPair>> found_;
-  std::vector<NeighbourPair> pairs_;
+  std::vector<PairList> found_;  // per slab of cells, when threads share the work
+  PairList pairs_;
   int dim_ = 2;
   double cut2_ = 0.0;
   std::array<int, 3> cells_{1, 1, 1};
