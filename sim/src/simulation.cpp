@@ -1,5 +1,7 @@
 #include "kin/sim/simulation.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -383,82 +385,9 @@ void Simulation::index_pairs() {
   pair_force_.resize(contacts_.size());
 }
 
-void Simulation::compute_forces() {
-  const ContactLaw& law = options_.law;
-  const double kn = law.normal_stiffness, kt = law.tangential_stiffness(), mu = law.friction;
-  const double lx = box_.length(0), ly = box_.length(1), tilt = box_.xy;
-  const double image_vx = box_.shear_velocity();
-  const double dt = dt_, half_dt = 0.5 * dt;
-
-  // No pair can close a gap wider than this within half a step.
-  const double max_window = half_dt * (2.0 * std::sqrt(max_speed2_) + std::abs(image_vx));
-  const GrainState* state = state_.data();
-  Contact* contacts = contacts_.data();
-  PairForce* forces = pair_force_.data();
-
-  // Each pair once: the force on j (on i it is opposite) and the torque on each grain; the
-  // contact part of the stress in fixed chunks.
-  // Captured by value: the loop then keeps them in registers.
-  const Stress contact_stress = chunked_sum(contacts_.size(), [=](Stress& s, std::size_t k) {
-    Contact& c = contacts[k];
-    const GrainState& a = state[c.i];
-    const GrainState& b = state[c.j];
-    const double sx = b.x - a.x + c.image_a * lx + c.image_b * tilt;
-    const double sy = b.y - a.y + c.image_b * ly;
-    const double reach = a.radius + b.radius;
-    const double d2 = sx * sx + sy * sy;
-    const double outer = reach + max_window;
-    if (d2 >= outer * outer) {
-      c.tangential = 0.0;
-      forces[k] = PairForce{};
-      return;
-    }
-    const double dvx = b.vx + c.image_b * image_vx - a.vx;
-    const double dvy = b.vy - a.vy;
-    // The force at t stands for the impulse over the step around t (velocity Verlet), so the
-    // contact is weighed by the part of that window in which the disks overlap, the overlap
-    // taken linear in time over it: without this the dashpot's jump at the start and end of a
-    // contact makes the restitution coefficient depend on where a contact falls between steps,
-    // by an error of order zeta omega dt (half a percent at dt = t_c / 50).
-    const double dist = std::sqrt(d2);
-    const double inv_dist = 1.0 / dist;
-    const double nx = sx * inv_dist, ny = sy * inv_dist;
-    const double tx = -ny, ty = nx;
-    const double overlap = reach - dist;
-    const double vn = dvx * nx + dvy * ny;
-    const double half = 0.5 * std::abs(vn) * dt;  // how much the overlap changes over half a step
-    if (overlap <= -half) {  // the window holds no overlap
-      c.tangential = 0.0;
-      forces[k] = PairForce{};
-      return;
-    }
-    double fn;
-    if (overlap >= half) {
-      fn = kn * overlap - c.damping * vn;
-    } else {
-      // Mean of max(0, overlap) over the window, and the fraction of it in contact.
-      const double inside = overlap + half;
-      fn = kn * inside * inside / (4.0 * half) - c.damping * vn * inside / (2.0 * half);
-    }
-    const double vt = dvx * tx + dvy * ty - (a.spin + b.spin);
-    c.tangential += vt * dt;
-    double ft = -kt * c.tangential;
-    const double limit = mu * std::max(fn, 0.0);
-    if (std::abs(ft) > limit) {  // sliding: the spring stretches no further than Coulomb allows
-      ft = std::copysign(limit, ft);
-      c.tangential = -ft / kt;
-    }
-    const double fx = fn * nx + ft * tx, fy = fn * ny + ft * ty;
-    forces[k] = PairForce{fx, fy, -a.radius * ft, -b.radius * ft};
-    s.xx += sx * fx;
-    s.yy += sy * fy;
-    s.xy += 0.5 * (sx * fy + sy * fx);
-    if (overlap > 0.0) {
-      s.modulus_yy += kn * sy * sy * ny * ny;
-      ++s.contacts;
-    }
-  });
-
+// Each grain's force and torque: its pairs' forces, in pair order.
+void Simulation::gather_forces() {
+  const PairForce* forces = pair_force_.data();
   const auto n = static_cast<std::int64_t>(p_.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t g = 0; g < n; ++g) {
@@ -479,6 +408,115 @@ void Simulation::compute_forces() {
     fx_[i] = fx;
     fy_[i] = fy;
     torque_[i] = t;
+  }
+}
+
+void Simulation::compute_forces() {
+  const ContactLaw& law = options_.law;
+  const double kn = law.normal_stiffness, kt = law.tangential_stiffness(), mu = law.friction;
+  const double lx = box_.length(0), ly = box_.length(1), tilt = box_.xy;
+  const double image_vx = box_.shear_velocity();
+  const double dt = dt_, half_dt = 0.5 * dt;
+
+  // No pair can close a gap wider than this within half a step.
+  const double max_window = half_dt * (2.0 * std::sqrt(max_speed2_) + std::abs(image_vx));
+  const GrainState* state = state_.data();
+  Contact* contacts = contacts_.data();
+  PairForce* forces = pair_force_.data();
+
+  // Each pair once: the force on j (on i it is opposite) and the torque on each grain, handed
+  // to `apply` (or `apart` when the disks do not touch); the contact part of the stress in
+  // fixed chunks. Captured by value: the loop then keeps them in registers.
+  auto pair = [=](Stress& s, std::size_t k, auto&& apply, auto&& apart) {
+    Contact& c = contacts[k];
+    const GrainState& a = state[c.i];
+    const GrainState& b = state[c.j];
+    const double sx = b.x - a.x + c.image_a * lx + c.image_b * tilt;
+    const double sy = b.y - a.y + c.image_b * ly;
+    const double reach = a.radius + b.radius;
+    const double d2 = sx * sx + sy * sy;
+    const double outer = reach + max_window;
+    if (d2 >= outer * outer) {
+      c.tangential = 0.0;
+      apart(k);
+      return;
+    }
+    const double dvx = b.vx + c.image_b * image_vx - a.vx;
+    const double dvy = b.vy - a.vy;
+    // The force at t stands for the impulse over the step around t (velocity Verlet), so the
+    // contact is weighed by the part of that window in which the disks overlap, the overlap
+    // taken linear in time over it: without this the dashpot's jump at the start and end of a
+    // contact makes the restitution coefficient depend on where a contact falls between steps,
+    // by an error of order zeta omega dt (half a percent at dt = t_c / 50).
+    const double dist = std::sqrt(d2);
+    const double inv_dist = 1.0 / dist;
+    const double nx = sx * inv_dist, ny = sy * inv_dist;
+    const double tx = -ny, ty = nx;
+    const double overlap = reach - dist;
+    const double vn = dvx * nx + dvy * ny;
+    const double half = 0.5 * std::abs(vn) * dt;  // how much the overlap changes over half a step
+    if (overlap <= -half) {  // the window holds no overlap
+      c.tangential = 0.0;
+      apart(k);
+      return;
+    }
+    double fn;
+    if (overlap >= half) {
+      fn = kn * overlap - c.damping * vn;
+    } else {
+      // Mean of max(0, overlap) over the window, and the fraction of it in contact.
+      const double inside = overlap + half;
+      fn = kn * inside * inside / (4.0 * half) - c.damping * vn * inside / (2.0 * half);
+    }
+    const double vt = dvx * tx + dvy * ty - (a.spin + b.spin);
+    c.tangential += vt * dt;
+    double ft = -kt * c.tangential;
+    const double limit = mu * std::max(fn, 0.0);
+    if (std::abs(ft) > limit) {  // sliding: the spring stretches no further than Coulomb allows
+      ft = std::copysign(limit, ft);
+      c.tangential = -ft / kt;
+    }
+    const double fx = fn * nx + ft * tx, fy = fn * ny + ft * ty;
+    apply(k, c, PairForce{fx, fy, -a.radius * ft, -b.radius * ft});
+    s.xx += sx * fx;
+    s.yy += sy * fy;
+    s.xy += 0.5 * (sx * fy + sy * fx);
+    if (overlap > 0.0) {
+      s.modulus_yy += kn * sy * sy * ny * ny;
+      ++s.contacts;
+    }
+  };
+  Stress contact_stress;
+  if (omp_get_max_threads() == 1) {
+    // One thread: each force goes straight to its grains, in pair order, which is the order
+    // the gather below adds them in: the same sums bit for bit (a sum that starts at +0 is
+    // never -0, so the pairs apart, which the gather adds as zeros, change nothing).
+    double* fx = fx_.data();
+    double* fy = fy_.data();
+    double* torque = torque_.data();
+    std::fill(fx_.begin(), fx_.end(), 0.0);
+    std::fill(fy_.begin(), fy_.end(), 0.0);
+    std::fill(torque_.begin(), torque_.end(), 0.0);
+    contact_stress = chunked_sum(contacts_.size(), [&](Stress& s, std::size_t k) {
+      pair(
+          s, k,
+          [&](std::size_t, const Contact& c, const PairForce& f) {
+            fx[c.i] -= f.fx;
+            fy[c.i] -= f.fy;
+            torque[c.i] += f.torque_i;
+            fx[c.j] += f.fx;
+            fy[c.j] += f.fy;
+            torque[c.j] += f.torque_j;
+          },
+          [](std::size_t) {});
+    });
+  } else {
+    contact_stress = chunked_sum(contacts_.size(), [&](Stress& s, std::size_t k) {
+      pair(
+          s, k, [&](std::size_t kk, const Contact&, const PairForce& f) { forces[kk] = f; },
+          [&](std::size_t kk) { forces[kk] = PairForce{}; });
+    });
+    gather_forces();
   }
   const double area = box_.length(0) * box_.length(1);
   stress_.xx = contact_stress.xx / area;

@@ -112,6 +112,7 @@ class Simulation {
   void index_pairs();
   void sort_spatially();
   void compute_forces();
+  void gather_forces();
 
   Box box_;
   Particles p_;
