@@ -171,25 +171,44 @@ double Simulation::kick_and_drift(double ratio) {
   state_.resize(p_.size());
   double max_d2 = 0.0, max_speed2 = 0.0;
   const auto n = static_cast<std::int64_t>(p_.size());
+  // Plain pointers, none aliasing another: the loop then reads each array once per grain
+  // rather than after every store (a fifth of a step went to this loop before).
+  double* __restrict x = p_.x.data();
+  double* __restrict y = p_.y.data();
+  double* __restrict vx = p_.vx.data();
+  double* __restrict vy = p_.vy.data();
+  double* __restrict omega = p_.omega.data();
+  const double* __restrict radius = p_.radius.data();
+  const double* __restrict fx = fx_.data();
+  const double* __restrict fy = fy_.data();
+  const double* __restrict torque = torque_.data();
+  const double* __restrict inv_mass = inv_mass_.data();
+  const double* __restrict inv_inertia = inv_inertia_.data();
+  const double* __restrict x0 = x0_.data();
+  const double* __restrict y0 = y0_.data();
+  GrainState* __restrict state = state_.data();
 #pragma omp parallel for schedule(static) reduction(max : max_d2, max_speed2)
   for (std::int64_t k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    p_.vx[i] += fx_[i] * inv_mass_[i] * h;
-    p_.vy[i] += fy_[i] * inv_mass_[i] * h;
-    p_.omega[i] += torque_[i] * inv_inertia_[i] * h;
-    p_.x[i] += p_.vx[i] * dt;
+    vx[i] += fx[i] * inv_mass[i] * h;
+    vy[i] += fy[i] * inv_mass[i] * h;
+    omega[i] += torque[i] * inv_inertia[i] * h;
+    x[i] += vx[i] * dt;
     // The rescaling moves a grain across the shear flow: its vx moves with the flow there, so
     // that the velocity about the flow is what it was (else compacting a loose packing would
     // leave a velocity profile steeper than gdot, which takes hundreds of strains to relax in
     // a tall box, the boundary slipping meanwhile).
-    const double drifted = p_.y[i] + p_.vy[i] * dt;
-    p_.y[i] = yc + (drifted - yc) * ratio;
-    p_.vx[i] += gdot * (p_.y[i] - drifted);
-    const GrainState& q = state_[i] = predicted(i);
+    const double drifted = y[i] + vy[i] * dt;
+    y[i] = yc + (drifted - yc) * ratio;
+    vx[i] += gdot * (y[i] - drifted);
+    // As predicted(i): the velocities at t.
+    const GrainState q{x[i], y[i], vx[i] + h * fx[i] * inv_mass[i], vy[i] + h * fy[i] * inv_mass[i],
+                       (omega[i] + h * torque[i] * inv_inertia[i]) * radius[i], radius[i]};
+    state[i] = q;
     max_speed2 = std::max(max_speed2, q.vx * q.vx + q.vy * q.vy);
-    const double ay = y0_[i] - yc0;
-    const double dx = p_.x[i] - x0_[i] - shear * ay;
-    const double dy = p_.y[i] - y0_[i] - dilation * ay;
+    const double ay = y0[i] - yc0;
+    const double dx = x[i] - x0[i] - shear * ay;
+    const double dy = y[i] - y0[i] - dilation * ay;
     max_d2 = std::max(max_d2, dx * dx + dy * dy);
   }
   max_speed2_ = max_speed2;
@@ -201,15 +220,26 @@ void Simulation::kick_and_measure() {
   const double h = 0.5 * dt_;
   const double gdot = options_.shear_rate;
   const double yc = box_.lo[1] + 0.5 * box_.length(1);
-  const Stress kinetic = chunked_sum(p_.size(), [&](Stress& s, std::size_t i) {
-    p_.vx[i] += fx_[i] * inv_mass_[i] * h;
-    p_.vy[i] += fy_[i] * inv_mass_[i] * h;
-    p_.omega[i] += torque_[i] * inv_inertia_[i] * h;
-    const double u = p_.vx[i] - gdot * (p_.y[i] - yc);
-    const double v = p_.vy[i];
-    s.xx += p_.mass[i] * u * u;
-    s.yy += p_.mass[i] * v * v;
-    s.xy += p_.mass[i] * u * v;
+  // Plain pointers, none aliasing another (as in kick_and_drift).
+  double* __restrict vx = p_.vx.data();
+  double* __restrict vy = p_.vy.data();
+  double* __restrict omega = p_.omega.data();
+  const double* __restrict y = p_.y.data();
+  const double* __restrict mass = p_.mass.data();
+  const double* __restrict fx = fx_.data();
+  const double* __restrict fy = fy_.data();
+  const double* __restrict torque = torque_.data();
+  const double* __restrict inv_mass = inv_mass_.data();
+  const double* __restrict inv_inertia = inv_inertia_.data();
+  const Stress kinetic = chunked_sum(p_.size(), [=](Stress& s, std::size_t i) {
+    vx[i] += fx[i] * inv_mass[i] * h;
+    vy[i] += fy[i] * inv_mass[i] * h;
+    omega[i] += torque[i] * inv_inertia[i] * h;
+    const double u = vx[i] - gdot * (y[i] - yc);
+    const double v = vy[i];
+    s.xx += mass[i] * u * u;
+    s.yy += mass[i] * v * v;
+    s.xy += mass[i] * u * v;
   });
   const double area = box_.length(0) * box_.length(1);
   stress_.xx += kinetic.xx / area;
@@ -460,10 +490,8 @@ void Simulation::compute_forces() {
       apart(k);
       return;
     }
-    double fn;
-    if (overlap >= half) {
-      fn = kn * overlap - c.damping * vn;
-    } else {
+    double fn = kn * overlap - c.damping * vn;
+    if (overlap < half) [[unlikely]] {  // a contact that starts or ends within the window
       // Mean of max(0, overlap) over the window, and the fraction of it in contact.
       const double inside = overlap + half;
       fn = kn * inside * inside / (4.0 * half) - c.damping * vn * inside / (2.0 * half);
@@ -472,19 +500,17 @@ void Simulation::compute_forces() {
     c.tangential += vt * dt;
     double ft = -kt * c.tangential;
     const double limit = mu * std::max(fn, 0.0);
-    if (std::abs(ft) > limit) {  // sliding: the spring stretches no further than Coulomb allows
-      ft = std::copysign(limit, ft);
-      c.tangential = -ft / kt;
-    }
+    const bool sliding = std::abs(ft) > limit;  // the spring stretches no further than Coulomb allows
+    ft = sliding ? std::copysign(limit, ft) : ft;
+    c.tangential = sliding ? -ft / kt : c.tangential;
     const double fx = fn * nx + ft * tx, fy = fn * ny + ft * ty;
     apply(k, c, PairForce{fx, fy, -a.radius * ft, -b.radius * ft});
     s.xx += sx * fx;
     s.yy += sy * fy;
     s.xy += 0.5 * (sx * fy + sy * fx);
-    if (overlap > 0.0) {
-      s.modulus_yy += kn * sy * sy * ny * ny;
-      ++s.contacts;
-    }
+    const bool pressed = overlap > 0.0;
+    s.modulus_yy += pressed ? kn * sy * sy * ny * ny : 0.0;
+    s.contacts += pressed;
   };
   Stress contact_stress;
   if (omp_get_max_threads() == 1) {
