@@ -385,6 +385,15 @@ void Simulation::rebuild() {
     }
     next.push_back({f.i, f.j, image_a, f.image_b, law.normal_damping(m), tangential});
   }
+  // The pairs in contact first, the others after, each part in the list's order: whether a
+  // pair touches changes over tens of steps, so the force loop's branch on it then follows a
+  // pattern (in the list's order it is a coin toss).
+  std::stable_partition(next.begin(), next.end(), [&](const Contact& c) {
+    const double sx = p_.x[c.j] - p_.x[c.i] + c.image_a * box_.length(0) + c.image_b * box_.xy;
+    const double sy = p_.y[c.j] - p_.y[c.i] + c.image_b * box_.length(1);
+    const double reach_ij = p_.radius[c.i] + p_.radius[c.j];
+    return sx * sx + sy * sy < reach_ij * reach_ij;
+  });
   contacts_ = std::move(next);
   index_pairs();
 
