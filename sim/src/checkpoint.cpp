@@ -128,7 +128,7 @@ Simulation Simulation::load(std::istream& in) {
     if (c.i >= n || c.j >= n) throw Error("checkpoint is corrupt (a contact names no grain)");
   }
   s.set_time_scales();
-  s.index_pairs();  // the per-grain pair index follows from the pair list
+  s.size_force_parts();
   return s;
 }
 

@@ -15,13 +15,30 @@ namespace kin::sim {
 
 namespace {
 
-// Sums over [0, n) in a fixed number of chunks, each summed in order, then the chunks in
-// order: the same bits whatever the number of threads.
+// Sums go in a fixed number of chunks, each summed in order, then the chunks in order: the
+// same bits whatever the number of threads.
 constexpr int kChunks = 64;
+// The force loop's parts (see compute_forces): at most this many threads share it.
+constexpr int kForceParts = 4;
+static_assert(kChunks % kForceParts == 0);
+
+// The chunks' sums added in order.
+Stress sum_in_order(const std::array<Stress, kChunks>& chunks) {
+  Stress total;
+  for (const Stress& s : chunks) {
+    total.xx += s.xx;
+    total.yy += s.yy;
+    total.xy += s.xy;
+    total.modulus_yy += s.modulus_yy;
+    total.contacts += s.contacts;
+  }
+  return total;
+}
 
 // How long the pressure control remembers the stiffest the packing has been, in units of tau.
 constexpr double kPaceMemory = 30.0;
 
+// Sums add(s, k) over k in [0, n) in the chunks.
 template <class Add>
 Stress chunked_sum(std::size_t n, Add add) {
   std::array<Stress, kChunks> part{};
@@ -33,15 +50,7 @@ Stress chunked_sum(std::size_t n, Add add) {
     for (std::size_t k = begin; k < end; ++k) add(local, k);
     part[static_cast<std::size_t>(c)] = local;
   }
-  Stress total;
-  for (const Stress& s : part) {
-    total.xx += s.xx;
-    total.yy += s.yy;
-    total.xy += s.xy;
-    total.modulus_yy += s.modulus_yy;
-    total.contacts += s.contacts;
-  }
-  return total;
+  return sum_in_order(part);
 }
 
 }  // namespace
@@ -66,6 +75,7 @@ Simulation::Simulation(const Box& box, Particles particles, const SimulationOpti
   set_time_scales();
   const std::size_t n = p_.size();
   fx_.assign(n, 0.0);
+  size_force_parts();
   fy_.assign(n, 0.0);
   torque_.assign(n, 0.0);
   rebuild();
@@ -385,17 +395,23 @@ void Simulation::rebuild() {
     }
     next.push_back({f.i, f.j, image_a, f.image_b, law.normal_damping(m), tangential});
   }
-  // The pairs in contact first, the others after, each part in the list's order: whether a
-  // pair touches changes over tens of steps, so the force loop's branch on it then follows a
-  // pattern (in the list's order it is a coin toss).
-  std::stable_partition(next.begin(), next.end(), [&](const Contact& c) {
+  // In each of the force loop's parts, the pairs in contact first, the others after, each in
+  // the list's order: whether a pair touches changes over tens of steps, so the loop's branch
+  // on it then follows a pattern (in the list's order it is a coin toss), and the parts keep
+  // an even share of the work.
+  auto touching = [&](const Contact& c) {
     const double sx = p_.x[c.j] - p_.x[c.i] + c.image_a * box_.length(0) + c.image_b * box_.xy;
     const double sy = p_.y[c.j] - p_.y[c.i] + c.image_b * box_.length(1);
     const double reach_ij = p_.radius[c.i] + p_.radius[c.j];
     return sx * sx + sy * sy < reach_ij * reach_ij;
-  });
+  };
+  const std::size_t parts = kForceParts;
+  for (std::size_t part = 0; part < parts; ++part) {
+    const auto first = next.begin() + static_cast<std::ptrdiff_t>(next.size() * part / parts);
+    const auto last = next.begin() + static_cast<std::ptrdiff_t>(next.size() * (part + 1) / parts);
+    std::stable_partition(first, last, touching);
+  }
   contacts_ = std::move(next);
-  index_pairs();
 
   x0_ = p_.x;
   y0_ = p_.y;
@@ -407,47 +423,11 @@ void Simulation::rebuild() {
   ++rebuilds_;
 }
 
-void Simulation::index_pairs() {
-  const std::size_t n = p_.size();
-  grain_start_.assign(n + 1, 0);
-  for (const Contact& c : contacts_) {
-    ++grain_start_[c.i + 1];
-    ++grain_start_[c.j + 1];
-  }
-  for (std::size_t i = 0; i < n; ++i) grain_start_[i + 1] += grain_start_[i];
-  grain_pairs_.resize(2 * contacts_.size());
-  std::vector<std::uint32_t> fill(grain_start_.begin(), grain_start_.end() - 1);
-  for (std::size_t c = 0; c < contacts_.size(); ++c) {
-    grain_pairs_[fill[contacts_[c].i]++] = static_cast<std::uint32_t>(2 * c);
-    grain_pairs_[fill[contacts_[c].j]++] = static_cast<std::uint32_t>(2 * c + 1);
-  }
-  pair_force_.resize(contacts_.size());
-}
-
-// Each grain's force and torque: its pairs' forces, in pair order.
-void Simulation::gather_forces() {
-  const PairForce* forces = pair_force_.data();
-  const auto n = static_cast<std::int64_t>(p_.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t g = 0; g < n; ++g) {
-    const auto i = static_cast<std::size_t>(g);
-    double fx = 0.0, fy = 0.0, t = 0.0;
-    for (std::uint32_t e = grain_start_[i]; e < grain_start_[i + 1]; ++e) {
-      const PairForce& f = forces[grain_pairs_[e] >> 1];
-      if (grain_pairs_[e] & 1u) {
-        fx += f.fx;
-        fy += f.fy;
-        t += f.torque_j;
-      } else {
-        fx -= f.fx;
-        fy -= f.fy;
-        t += f.torque_i;
-      }
-    }
-    fx_[i] = fx;
-    fy_[i] = fy;
-    torque_[i] = t;
-  }
+void Simulation::size_force_parts() {
+  const std::size_t n = p_.size() * static_cast<std::size_t>(kForceParts);
+  part_fx_.assign(n, 0.0);
+  part_fy_.assign(n, 0.0);
+  part_torque_.assign(n, 0.0);
 }
 
 void Simulation::compute_forces() {
@@ -461,12 +441,11 @@ void Simulation::compute_forces() {
   const double max_window = half_dt * (2.0 * std::sqrt(max_speed2_) + std::abs(image_vx));
   const GrainState* state = state_.data();
   Contact* contacts = contacts_.data();
-  PairForce* forces = pair_force_.data();
 
   // Each pair once: the force on j (on i it is opposite) and the torque on each grain, handed
-  // to `apply` (or `apart` when the disks do not touch); the contact part of the stress in
-  // fixed chunks. Captured by value: the loop then keeps them in registers.
-  auto pair = [=](Stress& s, std::size_t k, auto&& apply, auto&& apart) {
+  // to `apply` unless the disks are apart; the contact part of the stress. Captured by value:
+  // the loop then keeps them in registers.
+  auto pair = [=](Stress& s, std::size_t k, auto&& apply) {
     Contact& c = contacts[k];
     const GrainState& a = state[c.i];
     const GrainState& b = state[c.j];
@@ -477,7 +456,6 @@ void Simulation::compute_forces() {
     const double outer = reach + max_window;
     if (d2 >= outer * outer) {
       c.tangential = 0.0;
-      apart(k);
       return;
     }
     const double dvx = b.vx + c.image_b * image_vx - a.vx;
@@ -496,7 +474,6 @@ void Simulation::compute_forces() {
     const double half = 0.5 * std::abs(vn) * dt;  // how much the overlap changes over half a step
     if (overlap <= -half) {  // the window holds no overlap
       c.tangential = 0.0;
-      apart(k);
       return;
     }
     double fn = kn * overlap - c.damping * vn;
@@ -513,7 +490,7 @@ void Simulation::compute_forces() {
     ft = sliding ? std::copysign(limit, ft) : ft;
     c.tangential = sliding ? -ft / kt : c.tangential;
     const double fx = fn * nx + ft * tx, fy = fn * ny + ft * ty;
-    apply(k, c, PairForce{fx, fy, -a.radius * ft, -b.radius * ft});
+    apply(c, PairForce{fx, fy, -a.radius * ft, -b.radius * ft});
     s.xx += sx * fx;
     s.yy += sy * fy;
     s.xy += 0.5 * (sx * fy + sy * fx);
@@ -521,38 +498,52 @@ void Simulation::compute_forces() {
     s.modulus_yy += pressed ? kn * sy * sy * ny * ny : 0.0;
     s.contacts += pressed;
   };
-  Stress contact_stress;
-  if (omp_get_max_threads() == 1) {
-    // One thread: each force goes straight to its grains, in pair order, which is the order
-    // the gather below adds them in: the same sums bit for bit (a sum that starts at +0 is
-    // never -0, so the pairs apart, which the gather adds as zeros, change nothing).
-    double* fx = fx_.data();
-    double* fy = fy_.data();
-    double* torque = torque_.data();
-    std::fill(fx_.begin(), fx_.end(), 0.0);
-    std::fill(fy_.begin(), fy_.end(), 0.0);
-    std::fill(torque_.begin(), torque_.end(), 0.0);
-    contact_stress = chunked_sum(contacts_.size(), [&](Stress& s, std::size_t k) {
-      pair(
-          s, k,
-          [&](std::size_t, const Contact& c, const PairForce& f) {
-            fx[c.i] -= f.fx;
-            fy[c.i] -= f.fy;
-            torque[c.i] += f.torque_i;
-            fx[c.j] += f.fx;
-            fy[c.j] += f.fy;
-            torque[c.j] += f.torque_j;
-          },
-          [](std::size_t) {});
-    });
-  } else {
-    contact_stress = chunked_sum(contacts_.size(), [&](Stress& s, std::size_t k) {
-      pair(
-          s, k, [&](std::size_t kk, const Contact&, const PairForce& f) { forces[kk] = f; },
-          [&](std::size_t kk) { forces[kk] = PairForce{}; });
-    });
-    gather_forces();
+  // The pair list comes in kForceParts fixed parts (kChunks / kForceParts stress chunks each),
+  // one thread at a time on each: a part's forces go straight to its grains, in pair order,
+  // in force arrays of its own; a grain's force is then the sum of its parts' in part order.
+  // The same sums for any number of threads, without a per-pair force array to gather.
+  const std::size_t n = p_.size();
+  const std::size_t pairs = contacts_.size();
+  std::array<Stress, kChunks> chunk_stress{};
+  constexpr int kChunksPerPart = kChunks / kForceParts;
+#pragma omp parallel for schedule(static)
+  for (int part = 0; part < kForceParts; ++part) {
+    double* fx = part_fx_.data() + static_cast<std::size_t>(part) * n;
+    double* fy = part_fy_.data() + static_cast<std::size_t>(part) * n;
+    double* torque = part_torque_.data() + static_cast<std::size_t>(part) * n;
+    std::fill(fx, fx + n, 0.0);
+    std::fill(fy, fy + n, 0.0);
+    std::fill(torque, torque + n, 0.0);
+    auto to_grains = [=](const Contact& c, const PairForce& f) {
+      fx[c.i] -= f.fx;
+      fy[c.i] -= f.fy;
+      torque[c.i] += f.torque_i;
+      fx[c.j] += f.fx;
+      fy[c.j] += f.fy;
+      torque[c.j] += f.torque_j;
+    };
+    for (int chunk = part * kChunksPerPart; chunk < (part + 1) * kChunksPerPart; ++chunk) {
+      Stress local;  // a local the compiler can keep in registers
+      const std::size_t end = pairs * static_cast<std::size_t>(chunk + 1) / kChunks;
+      for (std::size_t k = pairs * static_cast<std::size_t>(chunk) / kChunks; k < end; ++k) pair(local, k, to_grains);
+      chunk_stress[static_cast<std::size_t>(chunk)] = local;
+    }
   }
+  const auto count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t g = 0; g < count; ++g) {
+    const auto i = static_cast<std::size_t>(g);
+    double fx = 0.0, fy = 0.0, t = 0.0;
+    for (std::size_t part = 0; part < static_cast<std::size_t>(kForceParts); ++part) {
+      fx += part_fx_[part * n + i];
+      fy += part_fy_[part * n + i];
+      t += part_torque_[part * n + i];
+    }
+    fx_[i] = fx;
+    fy_[i] = fy;
+    torque_[i] = t;
+  }
+  const Stress contact_stress = sum_in_order(chunk_stress);
   const double area = box_.length(0) * box_.length(1);
   stress_.xx = contact_stress.xx / area;
   stress_.yy = contact_stress.yy / area;

@@ -109,10 +109,9 @@ class Simulation {
   double kick_and_drift(double ratio);
   void kick_and_measure();
   bool needs_rebuild(double max_displacement2) const;
-  void index_pairs();
+  void size_force_parts();
   void sort_spatially();
   void compute_forces();
-  void gather_forces();
 
   Box box_;
   Particles p_;
@@ -120,12 +119,11 @@ class Simulation {
   double dt_ = 0.0, min_mass_ = 0.0, tau_ = 0.0, time_ = 0.0, strain_ = 0.0, max_radius_ = 0.0;
   std::int64_t steps_ = 0, rebuilds_ = 0;
   std::vector<double> fx_, fy_, torque_, inv_mass_, inv_inertia_;
-  // The pair list and, per grain, its pairs (index * 2 + 1 when the grain is the pair's j).
+  // The pair list.
   std::vector<Contact> contacts_;
   NeighbourSearch search_;
-  std::vector<std::uint32_t> grain_start_, grain_pairs_;
-  // Per step: each grain's state at t (velocities predicted), and each pair's force on j and
-  // torques, laid out for the pair loop.
+  // Per step: each grain's state at t (velocities predicted), laid out for the pair loop, and
+  // the forces and torques of each part of the pair loop (part-major: part * N + grain).
   struct GrainState {
     double x, y, vx, vy, spin, radius;  // spin: omega r
   };
@@ -136,7 +134,7 @@ class Simulation {
   void predict_state();
   std::vector<GrainState> state_;
   double max_speed2_ = 0.0;  // largest squared predicted speed in state_
-  std::vector<PairForce> pair_force_;
+  std::vector<double> part_fx_, part_fy_, part_torque_;
   // State at the last rebuild, for the rebuild criterion.
   std::vector<double> x0_, y0_;
   double tilt_since_build_ = 0.0, height_ratio_since_build_ = 1.0, height0_ = 1.0, y0_centre_ = 0.0;
