@@ -128,7 +128,7 @@ Simulation Simulation::load(std::istream& in) {
     if (c.i >= n || c.j >= n) throw Error("checkpoint is corrupt (a contact names no grain)");
   }
   s.set_time_scales();
-  s.size_force_parts();
+  s.index_force_parts();  // the parts' grains follow from the pair list
   return s;
 }
 

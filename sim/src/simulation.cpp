@@ -75,7 +75,6 @@ Simulation::Simulation(const Box& box, Particles particles, const SimulationOpti
   set_time_scales();
   const std::size_t n = p_.size();
   fx_.assign(n, 0.0);
-  size_force_parts();
   fy_.assign(n, 0.0);
   torque_.assign(n, 0.0);
   rebuild();
@@ -412,6 +411,7 @@ void Simulation::rebuild() {
     std::stable_partition(first, last, touching);
   }
   contacts_ = std::move(next);
+  index_force_parts();
 
   x0_ = p_.x;
   y0_ = p_.y;
@@ -423,11 +423,28 @@ void Simulation::rebuild() {
   ++rebuilds_;
 }
 
-void Simulation::size_force_parts() {
-  const std::size_t n = p_.size() * static_cast<std::size_t>(kForceParts);
-  part_fx_.assign(n, 0.0);
-  part_fy_.assign(n, 0.0);
-  part_torque_.assign(n, 0.0);
+void Simulation::index_force_parts() {
+  const std::size_t n = p_.size();
+  const std::size_t parts = kForceParts;
+  if (part_fx_.size() != n * (parts - 1)) {
+    part_fx_.assign(n * (parts - 1), 0.0);
+    part_fy_.assign(n * (parts - 1), 0.0);
+    part_torque_.assign(n * (parts - 1), 0.0);
+  }
+  // The grains each part after the first reaches, in order: the grains are in spatial order
+  // and so are the pairs, so a part reaches a slab of the box, a fraction of the grains.
+  std::vector<char> reached(n);
+  part_grains_.resize(parts - 1);
+  for (std::size_t part = 1; part < parts; ++part) {
+    std::fill(reached.begin(), reached.end(), 0);
+    const std::size_t first = contacts_.size() * part / parts, last = contacts_.size() * (part + 1) / parts;
+    for (std::size_t k = first; k < last; ++k) reached[contacts_[k].i] = reached[contacts_[k].j] = 1;
+    auto& grains = part_grains_[part - 1];
+    grains.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (reached[i]) grains.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
 }
 
 void Simulation::compute_forces() {
@@ -500,20 +517,25 @@ void Simulation::compute_forces() {
   };
   // The pair list comes in kForceParts fixed parts (kChunks / kForceParts stress chunks each),
   // one thread at a time on each: a part's forces go straight to its grains, in pair order,
-  // in force arrays of its own; a grain's force is then the sum of its parts' in part order.
-  // The same sums for any number of threads, without a per-pair force array to gather.
+  // in force arrays of its own (part 0's are the grains' own); a grain's force is then the sum
+  // of its parts' in part order. The same sums for any number of threads, without a per-pair
+  // force array to gather.
   const std::size_t n = p_.size();
   const std::size_t pairs = contacts_.size();
   std::array<Stress, kChunks> chunk_stress{};
   constexpr int kChunksPerPart = kChunks / kForceParts;
 #pragma omp parallel for schedule(static)
   for (int part = 0; part < kForceParts; ++part) {
-    double* fx = part_fx_.data() + static_cast<std::size_t>(part) * n;
-    double* fy = part_fy_.data() + static_cast<std::size_t>(part) * n;
-    double* torque = part_torque_.data() + static_cast<std::size_t>(part) * n;
-    std::fill(fx, fx + n, 0.0);
-    std::fill(fy, fy + n, 0.0);
-    std::fill(torque, torque + n, 0.0);
+    // Parts past the first start from the zeros the sum below leaves them.
+    const std::size_t offset = static_cast<std::size_t>(part - 1) * n;
+    double* fx = part == 0 ? fx_.data() : part_fx_.data() + offset;
+    double* fy = part == 0 ? fy_.data() : part_fy_.data() + offset;
+    double* torque = part == 0 ? torque_.data() : part_torque_.data() + offset;
+    if (part == 0) {
+      std::fill(fx, fx + n, 0.0);
+      std::fill(fy, fy + n, 0.0);
+      std::fill(torque, torque + n, 0.0);
+    }
     auto to_grains = [=](const Contact& c, const PairForce& f) {
       fx[c.i] -= f.fx;
       fy[c.i] -= f.fy;
@@ -529,19 +551,22 @@ void Simulation::compute_forces() {
       chunk_stress[static_cast<std::size_t>(chunk)] = local;
     }
   }
-  const auto count = static_cast<std::int64_t>(n);
+  // Part by part, over the grains it reached (each grain's parts are then added in order),
+  // leaving the part's arrays zero for the next step.
+  for (std::size_t part = 1; part < static_cast<std::size_t>(kForceParts); ++part) {
+    const std::vector<std::uint32_t>& grains = part_grains_[part - 1];
+    double* fx = part_fx_.data() + (part - 1) * n;
+    double* fy = part_fy_.data() + (part - 1) * n;
+    double* torque = part_torque_.data() + (part - 1) * n;
+    const auto count = static_cast<std::int64_t>(grains.size());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t g = 0; g < count; ++g) {
-    const auto i = static_cast<std::size_t>(g);
-    double fx = 0.0, fy = 0.0, t = 0.0;
-    for (std::size_t part = 0; part < static_cast<std::size_t>(kForceParts); ++part) {
-      fx += part_fx_[part * n + i];
-      fy += part_fy_[part * n + i];
-      t += part_torque_[part * n + i];
+    for (std::int64_t g = 0; g < count; ++g) {
+      const std::uint32_t i = grains[static_cast<std::size_t>(g)];
+      fx_[i] += fx[i];
+      fy_[i] += fy[i];
+      torque_[i] += torque[i];
+      fx[i] = fy[i] = torque[i] = 0.0;
     }
-    fx_[i] = fx;
-    fy_[i] = fy;
-    torque_[i] = t;
   }
   const Stress contact_stress = sum_in_order(chunk_stress);
   const double area = box_.length(0) * box_.length(1);

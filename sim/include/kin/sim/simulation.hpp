@@ -109,7 +109,7 @@ class Simulation {
   double kick_and_drift(double ratio);
   void kick_and_measure();
   bool needs_rebuild(double max_displacement2) const;
-  void size_force_parts();
+  void index_force_parts();
   void sort_spatially();
   void compute_forces();
 
@@ -123,7 +123,8 @@ class Simulation {
   std::vector<Contact> contacts_;
   NeighbourSearch search_;
   // Per step: each grain's state at t (velocities predicted), laid out for the pair loop, and
-  // the forces and torques of each part of the pair loop (part-major: part * N + grain).
+  // the forces and torques of the pair loop's parts after the first (part-major: (part - 1) * N
+  // + grain), zero between steps.
   struct GrainState {
     double x, y, vx, vy, spin, radius;  // spin: omega r
   };
@@ -135,6 +136,7 @@ class Simulation {
   std::vector<GrainState> state_;
   double max_speed2_ = 0.0;  // largest squared predicted speed in state_
   std::vector<double> part_fx_, part_fy_, part_torque_;
+  std::vector<std::vector<std::uint32_t>> part_grains_;  // the grains each of those parts reaches
   // State at the last rebuild, for the rebuild criterion.
   std::vector<double> x0_, y0_;
   double tilt_since_build_ = 0.0, height_ratio_since_build_ = 1.0, height0_ = 1.0, y0_centre_ = 0.0;
