@@ -18,13 +18,18 @@ meta_mean() {  # mean of a metadata key over the frames of an extxyz file
   grep -o "$2=[^ ]*" "$1" | cut -d= -f2 | awk '{ s += $1; n++ } END { printf "%.4f", s / n }'
 }
 
+# The machine is shared: each timing is the best of three runs, kin's and LAMMPS's taken in turn.
+best() { printf "%s\n" "$@" | sort -g | tail -1; }
+
 # kin-shear on one and two threads: the recording phase (after 3 strains of preshear) times it.
-"$shear" "${state[@]}" --threads 1 -o "$data/dem_state.xyz" 2> "$data/dem_1.log"
-"$shear" "${state[@]}" --threads 2 -o "$data/dem_state_2.xyz" 2> "$data/dem_2.log"
-cmp -s "$data/dem_state.xyz" "$data/dem_state_2.xyz" || { echo "kin-shear: 1 and 2 threads differ" >&2; exit 1; }
-kin1=$(rate_of "$data/dem_1.log") kin2=$(rate_of "$data/dem_2.log")
+# Every run must give the first one's frames bit for bit, whatever its thread count.
+run_kin() {  # threads round
+  "$shear" "${state[@]}" --threads "$1" -o "$data/dem_run.xyz" 2> "$data/dem_$1_$2.log"
+  cmp -s "$data/dem_state.xyz" "$data/dem_run.xyz" || { echo "kin-shear: runs on 1 and $1 threads differ" >&2; exit 1; }
+}
+"$shear" "${state[@]}" --threads 1 -o "$data/dem_state.xyz" 2> "$data/dem_1_0.log"
 dt=$(grep -o 'time_step=[^ ]*' "$data/dem_state.xyz" | tail -1 | cut -d= -f2)
-steps=$(sed -n 's/.*, \([0-9]*\) steps per frame/\1/p' "$data/dem_1.log")
+steps=$(sed -n 's/.*, \([0-9]*\) steps per frame/\1/p' "$data/dem_1_0.log")
 steps=$((steps * 10))
 
 {
@@ -36,11 +41,19 @@ steps=$((steps * 10))
     /usr/bin/python3 "$here/kin_to_lammps_data.py" "$data/dem_state.xyz" "$data/dem_state.data" 1 "$inertial"
     gamman=$(awk 'BEGIN { pi = atan2(0, -1); e = 0.5; l = log(e); z = -l / sqrt(pi * pi + l * l);
                           m = pi / 4 * (1 + 0.2 * 0.2 / 3); print 2 * z * sqrt(1000 / (m / 2)) }')
-    OMP_NUM_THREADS=1 lmp -in "$here/lammps_shear.lmp" -log none -var data "$data/dem_state.data" -var dt "$dt" \
-      -var gdot "$inertial" -var steps "$steps" -var kn 1000 -var kt 500 -var gamman "$gamman" -var mu 0.5 \
-      -var every "$((steps / 10))" > "$data/dem_lammps.log"
-    loop=$(sed -n 's/^Loop time of \([0-9.e+-]*\) on 1 procs.*/\1/p' "$data/dem_lammps.log")
-    lammps=$(awk -v t="$loop" -v s="$steps" 'BEGIN { printf "%.4g", s * 10000 / t }')
+    rates=() kin1s=() kin2s=()
+    for round in 1 2 3; do
+      OMP_NUM_THREADS=1 lmp -in "$here/lammps_shear.lmp" -log none -var data "$data/dem_state.data" -var dt "$dt" \
+        -var gdot "$inertial" -var steps "$steps" -var kn 1000 -var kt 500 -var gamman "$gamman" -var mu 0.5 \
+        -var every "$((steps / 10))" > "$data/dem_lammps.log"
+      loop=$(sed -n 's/^Loop time of \([0-9.e+-]*\) on 1 procs.*/\1/p' "$data/dem_lammps.log")
+      rates+=("$(awk -v t="$loop" -v s="$steps" 'BEGIN { printf "%.4g", s * 10000 / t }')")
+      run_kin 1 "$round"
+      kin1s+=("$(rate_of "$data/dem_1_$round.log")")
+      run_kin 2 "$round"
+      kin2s+=("$(rate_of "$data/dem_2_$round.log")")
+    done
+    lammps=$(best "${rates[@]}") kin1=$(best "${kin1s[@]}") kin2=$(best "${kin2s[@]}")
     printf "LAMMPS gran/hooke/history\t1\t%s\t1\n" "$lammps"
     printf "kin-shear\t1\t%s\t%s\n" "$kin1" "$(awk -v a="$kin1" -v b="$lammps" 'BEGIN { printf "%.2f", a / b }')"
     printf "kin-shear\t2\t%s\t%s\n" "$kin2" "$(awk -v a="$kin2" -v b="$lammps" 'BEGIN { printf "%.2f", a / b }')"
@@ -51,6 +64,8 @@ steps=$((steps * 10))
       "$(meta_mean "$data/dem_state.xyz" friction_coefficient)"
   else
     echo "# lmp not found: LAMMPS comparison skipped"
+    run_kin 2 1
+    kin1=$(rate_of "$data/dem_1_0.log") kin2=$(rate_of "$data/dem_2_1.log")
     printf "kin-shear\t1\t%s\t-\nkin-shear\t2\t%s\t-\n" "$kin1" "$kin2"
   fi
   printf "# speedup_1_to_2_threads=%s\n" "$(awk -v a="$kin1" -v b="$kin2" 'BEGIN { printf "%.2f", b / a }')"
