@@ -229,26 +229,15 @@ void Simulation::kick_and_measure() {
   const double h = 0.5 * dt_;
   const double gdot = options_.shear_rate;
   const double yc = box_.lo[1] + 0.5 * box_.length(1);
-  // Plain pointers, none aliasing another (as in kick_and_drift).
-  double* __restrict vx = p_.vx.data();
-  double* __restrict vy = p_.vy.data();
-  double* __restrict omega = p_.omega.data();
-  const double* __restrict y = p_.y.data();
-  const double* __restrict mass = p_.mass.data();
-  const double* __restrict fx = fx_.data();
-  const double* __restrict fy = fy_.data();
-  const double* __restrict torque = torque_.data();
-  const double* __restrict inv_mass = inv_mass_.data();
-  const double* __restrict inv_inertia = inv_inertia_.data();
-  const Stress kinetic = chunked_sum(p_.size(), [=](Stress& s, std::size_t i) {
-    vx[i] += fx[i] * inv_mass[i] * h;
-    vy[i] += fy[i] * inv_mass[i] * h;
-    omega[i] += torque[i] * inv_inertia[i] * h;
-    const double u = vx[i] - gdot * (y[i] - yc);
-    const double v = vy[i];
-    s.xx += mass[i] * u * u;
-    s.yy += mass[i] * v * v;
-    s.xy += mass[i] * u * v;
+  const Stress kinetic = chunked_sum(p_.size(), [&](Stress& s, std::size_t i) {
+    p_.vx[i] += fx_[i] * inv_mass_[i] * h;
+    p_.vy[i] += fy_[i] * inv_mass_[i] * h;
+    p_.omega[i] += torque_[i] * inv_inertia_[i] * h;
+    const double u = p_.vx[i] - gdot * (p_.y[i] - yc);
+    const double v = p_.vy[i];
+    s.xx += p_.mass[i] * u * u;
+    s.yy += p_.mass[i] * v * v;
+    s.xy += p_.mass[i] * u * v;
   });
   const double area = box_.length(0) * box_.length(1);
   stress_.xx += kinetic.xx / area;

@@ -29,11 +29,16 @@ cmp -s one_by_one.xyz grad1.xyz && pass || fail "frames one at a time differ fro
 # A stream cut inside frame 14: the reader's error, after what one thread would have written.
 lines=$(awk '/Lattice/ { n++ } n == 14 { print NR + 100; exit }' flow.xyz)
 head -n "$lines" flow.xyz > cut.xyz
-for t in 1 2; do
-  expect_status 1 env OMP_NUM_THREADS=$t "$TOOLS/kin-nonaffine" -q cut.xyz
-  cp "$work/out" cut$t.xyz
-  cp "$work/err" cuterr$t
-done
+# nonaffine_failing FILE: kin-nonaffine on 1 and 2 threads, expected to fail; FILE1.xyz FILE2.xyz
+# and FILEerr1 FILEerr2 get what each wrote.
+nonaffine_failing() {
+  for t in 1 2; do
+    expect_status 1 env OMP_NUM_THREADS=$t "$TOOLS/kin-nonaffine" -q "$1.xyz"
+    cp "$work/out" "$1$t.xyz"
+    cp "$work/err" "$1err$t"
+  done
+}
+nonaffine_failing cut
 cmp -s cut1.xyz cut2.xyz && pass || fail "a cut stream: 1 and 2 threads write different frames"
 cmp -s cuterr1 cuterr2 && pass || fail "a cut stream: different errors: $(cat cuterr1) / $(cat cuterr2)"
 grep -q "cut.xyz:$((lines + 1)): expected a particle line" cuterr2 && pass || fail "a cut stream's error: $(cat cuterr2)"
@@ -41,19 +46,12 @@ grep -q "cut.xyz:$((lines + 1)): expected a particle line" cuterr2 && pass || fa
 # Frame 10 without its shear rate: kin-nonaffine (which needs it) stops there, with the
 # message of one thread, although later frames have been read and done by then.
 awk '/Lattice/ { n++ } n == 11 && /Lattice/ { sub(/ shear_rate=[^ ]*/, "") } { print }' flow.xyz > norate.xyz
-for t in 1 2; do
-  expect_status 1 env OMP_NUM_THREADS=$t "$TOOLS/kin-nonaffine" -q norate.xyz
-  cp "$work/out" norate$t.xyz
-  cp "$work/err" norateerr$t
-done
+nonaffine_failing norate
 cmp -s norate1.xyz norate2.xyz && pass || fail "a bad frame: 1 and 2 threads write different frames"
 grep -q "no shear rate" norateerr2 && cmp -s norateerr1 norateerr2 && pass || fail "a bad frame's error: $(cat norateerr2)"
 # And cut inside frame 12, read while frame 10 is being done: frame 10's error still comes first.
 lines=$(awk '/Lattice/ { n++ } n == 13 { print NR + 50; exit }' norate.xyz)
 head -n "$lines" norate.xyz > both.xyz
-for t in 1 2; do
-  expect_status 1 env OMP_NUM_THREADS=$t "$TOOLS/kin-nonaffine" -q both.xyz
-  cp "$work/err" botherr$t
-done
+nonaffine_failing both
 grep -q "no shear rate" botherr2 && cmp -s botherr1 botherr2 && pass || fail "two bad frames: $(cat botherr1) / $(cat botherr2)"
 finish
