@@ -1,6 +1,6 @@
 #pragma once
-// Numbers that leave the program are exact: shortest round-trip text (std::to_chars), and
-// parsing through std::from_chars only.
+// Numbers that leave the program are exact: shortest round-trip text (the bytes std::to_chars
+// writes, at half its cost), and parsing that is correctly rounded (fast path, else from_chars).
 #include <charconv>
 #include <cstdint>
 #include <optional>
