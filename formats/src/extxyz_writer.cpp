@@ -49,9 +49,6 @@ class ExtXyzWriter : public Writer {
   void close() override { out_.close(); }
 
  private:
-  // Properties= value and the order of fields. Columns Px Py Pz (all real) are written as one
-  // 3-vector property (pos, velo, forces or P), as ASE and OVITO expect; in 2D, x y and vx vy
-  // make pos and velo with a zero z.
   // The count line and the comment line; sources gets the columns of the fields (null: the
   // zero z of a 2D frame).
   void append_head(std::string& out, const Frame& f, std::vector<const Column*>& sources) const {
@@ -61,6 +58,9 @@ class ExtXyzWriter : public Writer {
     append_comment(out, f, properties);
   }
 
+  // Properties= value and the order of fields. Columns Px Py Pz (all real) are written as one
+  // 3-vector property (pos, velo, forces or P), as ASE and OVITO expect; in 2D, x y and vx vy
+  // make pos and velo with a zero z.
   std::string plan(const Frame& f, std::vector<const Column*>& sources) const {
     std::string props;
     auto add = [&](std::string_view name, char type, int count) {

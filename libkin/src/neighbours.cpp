@@ -212,23 +212,20 @@ std::span<const NeighbourPair> NeighbourSearch::find(const Box& box, int dim, st
       const std::uint32_t home = static_cast<std::uint32_t>((c2 * cells[1] + c1) * cells[0] + c0);
       const std::uint32_t begin_i = start[home], end_i = start[home + 1];
       if (begin_i == end_i) continue;
-      const Vec3 no_offset{0.0, 0.0, 0.0};
-      const std::size_t count_i = end_i - begin_i;
-      NeighbourPair* end = out.room_for(count_i * count_i);
-      end = dim == 2 ? cell_pairs<2>(end, begin_i, end_i, begin_i, end_i, no_offset, 0, cut2)
-                     : cell_pairs<3>(end, begin_i, end_i, begin_i, end_i, no_offset, 0, cut2);
-      out.size = static_cast<std::size_t>(end - out.data.get());
+      // The home cell's pairs with the cell [begin_j, end_j), displaced as given.
+      auto add_pairs = [&](std::uint32_t begin_j, std::uint32_t end_j, const Vec3& offset, int shift_b) {
+        NeighbourPair* end = out.room_for(std::size_t{end_i - begin_i} * (end_j - begin_j));
+        end = dim == 2 ? cell_pairs<2>(end, begin_i, end_i, begin_j, end_j, offset, shift_b, cut2)
+                       : cell_pairs<3>(end, begin_i, end_i, begin_j, end_j, offset, shift_b, cut2);
+        out.size = static_cast<std::size_t>(end - out.data.get());
+      };
+      add_pairs(begin_i, end_i, {0.0, 0.0, 0.0}, 0);
       for (const auto& st : stencil) {
         std::uint32_t other;
         Vec3 offset;
         int shift_b;
         if (!stencil_cell({c0, c1, c2}, st.d, other, offset, shift_b)) continue;
-        const std::uint32_t begin_j = start[other], end_j = start[other + 1];
-        if (begin_j == end_j) continue;
-        end = out.room_for(count_i * (end_j - begin_j));
-        end = dim == 2 ? cell_pairs<2>(end, begin_i, end_i, begin_j, end_j, offset, shift_b, cut2)
-                       : cell_pairs<3>(end, begin_i, end_i, begin_j, end_j, offset, shift_b, cut2);
-        out.size = static_cast<std::size_t>(end - out.data.get());
+        if (start[other] != start[other + 1]) add_pairs(start[other], start[other + 1], offset, shift_b);
       }
     }
   };

@@ -21,32 +21,18 @@ constexpr char kDigitPairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-constexpr std::uint64_t kPowersOfTen[20] = {1ULL,
-                                           10ULL,
-                                           100ULL,
-                                           1000ULL,
-                                           10000ULL,
-                                           100000ULL,
-                                           1000000ULL,
-                                           10000000ULL,
-                                           100000000ULL,
-                                           1000000000ULL,
-                                           10000000000ULL,
-                                           100000000000ULL,
-                                           1000000000000ULL,
-                                           10000000000000ULL,
-                                           100000000000000ULL,
-                                           1000000000000000ULL,
-                                           10000000000000000ULL,
-                                           100000000000000000ULL,
-                                           1000000000000000000ULL,
-                                           10000000000000000000ULL};
+constexpr auto kPowersOfTen = [] {
+  std::array<std::uint64_t, 20> p{};
+  p[0] = 1;
+  for (std::size_t k = 1; k < p.size(); ++k) p[k] = 10 * p[k - 1];
+  return p;
+}();
 
 // The number of decimal digits of m > 0: log10(2) ~ 1233/4096 gives it from the bit length,
 // up to one, which a comparison settles.
 int decimal_length(std::uint64_t m) {
   const int guess = ((64 - std::countl_zero(m)) * 1233) >> 12;
-  return guess + (m >= kPowersOfTen[guess] ? 1 : 0);
+  return guess + (m >= kPowersOfTen[static_cast<std::size_t>(guess)] ? 1 : 0);
 }
 
 // The text is assembled in registers and stored in 16-byte pieces at its final place: small
@@ -90,11 +76,6 @@ char* put_with_point(char* p, Chars16 digits, int count, int integer) {
   return p + 17;
 }
 
-// The text std::to_chars(out, out + 32, v) writes, in less than half its time: the shortest
-// digits come from fmt's Dragonbox (its detail API: fmt's public formatting chooses between
-// plain and exponent notation by another rule), laid out as to_chars does: plain or scientific,
-// whichever is shorter, plain on a tie (the C++ standard's rule). Finite nonzero v only. Writes
-// up to 32 bytes at out (the text, at most 25 chars, then scratch) and returns the text's end.
 // The shortest digits of v when it has at most eight significant ones (what "%g" and most
 // dumps hold), in a fraction of Dragonbox's time: m = round(|v| 10^(7-x)), x the decimal
 // exponent, is the only candidate of eight digits (the values that read back as v span far

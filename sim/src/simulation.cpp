@@ -38,6 +38,10 @@ Stress sum_in_order(const std::array<Stress, kChunks>& chunks) {
 // How long the pressure control remembers the stiffest the packing has been, in units of tau.
 constexpr double kPaceMemory = 30.0;
 
+// A velocity at t from the one the kick left at t - dt/2 (h = dt/2): the forces of the last
+// step predict the half kick to come.
+double at_t(double v, double force, double inverse_inertia, double h) { return v + h * force * inverse_inertia; }
+
 // Sums add(s, k) over k in [0, n) in the chunks.
 template <class Add>
 Stress chunked_sum(std::size_t n, Add add) {
@@ -151,8 +155,8 @@ Simulation::GrainState Simulation::predicted(std::size_t i) const {
   // spring would otherwise lag half a step (a first-order error in the restitution); the
   // forces of the last step predict the half kick to come.
   const double h = 0.5 * dt_;
-  return {p_.x[i], p_.y[i], p_.vx[i] + h * fx_[i] * inv_mass_[i], p_.vy[i] + h * fy_[i] * inv_mass_[i],
-          (p_.omega[i] + h * torque_[i] * inv_inertia_[i]) * p_.radius[i], p_.radius[i]};
+  return {p_.x[i], p_.y[i], at_t(p_.vx[i], fx_[i], inv_mass_[i], h), at_t(p_.vy[i], fy_[i], inv_mass_[i], h),
+          at_t(p_.omega[i], torque_[i], inv_inertia_[i], h) * p_.radius[i], p_.radius[i]};
 }
 
 void Simulation::predict_state() {
@@ -210,9 +214,10 @@ double Simulation::kick_and_drift(double ratio) {
     const double drifted = y[i] + vy[i] * dt;
     y[i] = yc + (drifted - yc) * ratio;
     vx[i] += gdot * (y[i] - drifted);
-    // As predicted(i): the velocities at t.
-    const GrainState q{x[i], y[i], vx[i] + h * fx[i] * inv_mass[i], vy[i] + h * fy[i] * inv_mass[i],
-                       (omega[i] + h * torque[i] * inv_inertia[i]) * radius[i], radius[i]};
+    // predicted(i), from the local pointers (calling it here, through p_, cost the whole
+    // step a sixth more instructions under callgrind).
+    const GrainState q{x[i], y[i], at_t(vx[i], fx[i], inv_mass[i], h), at_t(vy[i], fy[i], inv_mass[i], h),
+                       at_t(omega[i], torque[i], inv_inertia[i], h) * radius[i], radius[i]};
     state[i] = q;
     max_speed2 = std::max(max_speed2, q.vx * q.vx + q.vy * q.vy);
     const double ay = y0[i] - yc0;

@@ -20,8 +20,6 @@ void add_frame_input(CLI::App& app, FrameInput& input) {
 
 FrameSource::FrameSource(const CLI::App& app, const FrameInput& input) : app_(app), input_(input) {}
 
-FrameSource::~FrameSource() = default;
-
 bool FrameSource::next(Frame& frame) {
   for (;;) {
     if (!reader_) {
@@ -66,7 +64,7 @@ void add_frame_output(CLI::App& app, FrameOutput& output) {
 
 namespace {
 
-// Frames below this many grains go several at a time, one per thread (filter_frames).
+// When the first frame has fewer grains, frames go several at a time, one per thread (filter_frames).
 constexpr std::size_t kSmallFrame = 200000;
 
 // One small frame on its way through a filter: fn and the layout of its text run as a task,

@@ -25,7 +25,6 @@ void add_frame_input(CLI::App& app, FrameInput& input);
 class FrameSource {
  public:
   FrameSource(const CLI::App& app, const FrameInput& input);
-  ~FrameSource();
   // Reads the next selected frame into frame; false after the last one.
   bool next(Frame& frame);
   std::int64_t index() const { return index_ - 1; }  // the last frame's index in its file
@@ -45,12 +44,13 @@ bool index_selection(const FrameSelection& s);  // whether --frames narrows anyt
 
 // A filter tool: read frames, let fn add columns, write them on (extended XYZ to stdout by
 // default, or -o FILE in the format its extension says), in input order.
-// Frames of fewer than a few hundred thousand grains go several at a time, fn and the layout
-// of the text of each on one thread: inside one small frame, threads spend much of their
-// time waiting on each other. So fn runs on several frames at once: what it keeps from frame
-// to frame must be per thread (filter_thread() indexes it), atomic or behind a lock, and
-// what it says once must be said once under that. A bigger frame goes alone, with every
-// thread inside fn and the writer. The output is the same either way.
+// When the first frame has fewer than a few hundred thousand grains, frames go several at a
+// time, fn and the layout of the text of each on one thread: inside one small frame, threads
+// spend much of their time waiting on each other. So fn runs on several frames at once: what
+// it keeps from frame to frame must be per thread (filter_thread() indexes it), atomic or
+// behind a lock, and what it says once must be said once under that. When the first frame is
+// bigger, frames go one at a time, with every thread inside fn and the writer. The output is
+// the same either way.
 struct FrameOutput {
   std::string path = "-";
 };
