@@ -6,7 +6,8 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "Add nonaffine velocities to each frame: dvx = vx - (u0 + gdot (y - y_c)), dvy = vy - <vy> "
-      "(3D: dvz = vz - <vz>), u0 the frame's mean vx, y_c the box centre. The shear rate gdot comes "
+      "(3D: dvz = vz - <vz>), y_c the box centre, u0 = <vx - gdot (y - y_c)> the frame's streaming "
+      "velocity (so each component has zero mean per frame; grains with NaN take no part). The shear rate gdot comes "
       "from --gdot, else the frames' Lees-Edwards shear rate; stderr says which. Frames go on as a "
       "stream (extended XYZ on stdout) or to -o FILE.",
       "kin-nonaffine"};

@@ -7,10 +7,16 @@
 namespace kin {
 
 namespace {
-double mean(std::span<const double> v) {
+// The mean of the values that are not NaN (0 if there are none: every difference is NaN then).
+double mean_of_numbers(std::span<const double> v) {
   double s = 0.0;
-  for (const double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+  std::size_t n = 0;
+  for (const double x : v) {
+    if (std::isnan(x)) continue;
+    s += x;
+    ++n;
+  }
+  return n == 0 ? 0.0 : s / static_cast<double>(n);
 }
 }  // namespace
 
@@ -48,13 +54,15 @@ void add_nonaffine_velocities(Frame& frame, double shear_rate) {
   const double yc = frame.box.centre()[1];
   const auto vx = frame.real("vx");
   const auto y = frame.real("y");
-  const double u0 = mean(vx);
+  // dvx is formed about u0 = 0 first, then its mean (the streaming velocity) taken out.
   auto dvx = frame.add_real("dvx");
-  for (std::size_t i = 0; i < n; ++i) dvx[i] = vx[i] - (u0 + shear_rate * (y[i] - yc));
+  for (std::size_t i = 0; i < n; ++i) dvx[i] = vx[i] - shear_rate * (y[i] - yc);
+  const double u0 = mean_of_numbers(dvx);
+  for (std::size_t i = 0; i < n; ++i) dvx[i] -= u0;
   const char* names[2][2] = {{"vy", "dvy"}, {"vz", "dvz"}};
   for (int k = 0; k + 1 < frame.dim; ++k) {
     const auto v = frame.real(names[k][0]);
-    const double m = mean(v);
+    const double m = mean_of_numbers(v);
     auto d = frame.add_real(names[k][1]);
     for (std::size_t i = 0; i < n; ++i) d[i] = v[i] - m;
   }

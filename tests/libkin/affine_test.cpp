@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "support/random_field.hpp"
 
 namespace kin {
@@ -24,12 +27,54 @@ TEST(Affine, NonaffineVelocitiesRemoveTheShearProfileAndTheMeans) {
   add_nonaffine_velocities(f, gdot);
   double mean_fluct = 0.0;
   for (const double x : fluct) mean_fluct += x / static_cast<double>(fluct.size());
-  // dvx = vx - (<vx> + gdot (y - yc)): the fluctuation less the mean of gdot (y - yc) and of it.
-  double mean_y = 0.0;
-  for (const double y : f.real("y")) mean_y += (y - yc) / static_cast<double>(f.size());
+  // dvx = vx - (u0 + gdot (y - yc)) with u0 = <vx - gdot (y - yc)>: the fluctuation less its mean.
   for (std::size_t i = 0; i < f.size(); ++i) {
-    ASSERT_NEAR(f.real("dvx")[i], fluct[i] - mean_fluct - gdot * mean_y, 1e-12);
+    ASSERT_NEAR(f.real("dvx")[i], fluct[i] - mean_fluct, 1e-12);
     ASSERT_NEAR(f.real("dvy")[i], fluct[i] - mean_fluct, 1e-12);
+  }
+}
+
+TEST(Affine, PureShearWithTheGrainsOffCentreHasNoFluctuation) {
+  // Every grain in the upper half of the box: their mean y is a quarter of the height above
+  // the centre, where <vx> would be gdot Ly/4 (the old u0 gave every dvx -gdot Ly/4).
+  Frame f = test::random_grains(2, 400, 0.2, 3);
+  const double gdot = 0.1, yc = f.box.centre()[1], ly = f.box.length(1);
+  auto y = f.real("y");
+  for (double& v : y) v = yc + (v - f.box.lo[1]) / 2.0;
+  auto vx = f.add_real("vx");
+  auto vy = f.add_real("vy");
+  double mean_y = 0.0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    vx[i] = 0.7 + gdot * (y[i] - yc);
+    vy[i] = -0.2;
+    mean_y += (y[i] - yc) / static_cast<double>(f.size());
+  }
+  ASSERT_GT(gdot * mean_y, 0.1 * gdot * ly);  // the case the old u0 got wrong
+  add_nonaffine_velocities(f, gdot);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    ASSERT_NEAR(f.real("dvx")[i], 0.0, 1e-14) << i;
+    ASSERT_NEAR(f.real("dvy")[i], 0.0, 1e-14) << i;
+  }
+}
+
+TEST(Affine, AGrainWithoutVelocityTakesNoPartInTheMeans) {
+  Frame f = test::random_grains(2, 50, 0.2, 5);
+  const double yc = f.box.centre()[1];
+  auto vx = f.add_real("vx");
+  auto vy = f.add_real("vy");
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    vx[i] = 1.0 + (f.real("y")[i] - yc);
+    vy[i] = 2.0;
+  }
+  vx[7] = vy[7] = std::numeric_limits<double>::quiet_NaN();
+  add_nonaffine_velocities(f, 1.0);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (i == 7) {
+      EXPECT_TRUE(std::isnan(f.real("dvx")[i]) && std::isnan(f.real("dvy")[i]));
+      continue;
+    }
+    ASSERT_NEAR(f.real("dvx")[i], 0.0, 1e-14);
+    ASSERT_NEAR(f.real("dvy")[i], 0.0, 1e-14);
   }
 }
 

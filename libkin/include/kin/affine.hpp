@@ -1,7 +1,14 @@
 #pragma once
 // The affine (mean) flow of plane shear and the velocity fluctuations about it.
-//   u_x(y) = u0 + shear_rate * (y - y_c),  y_c the box centre, u0 the frame's mean vx;
+//   u_x(y) = u0 + shear_rate * (y - y_c),  y_c the box centre,
+//   u0 = <vx - shear_rate * (y - y_c)>  the frame's streaming velocity;
 //   dvx = vx - u_x(y),  dvy = vy - <vy>  (3D: dvz = vz - <vz>).
+// u0 is not <vx>: the grains' mean y is off the box centre by a fraction of a grain in any
+// finite packing, and <vx> then carries shear_rate times that offset into every dvx. With u0
+// as above every component of the fluctuation has zero mean in each frame, and a pure shear
+// flow gives dvx = dvy = 0 exactly (up to round-off).
+// NaN rule: a grain whose velocity component is NaN takes no part in that component's mean
+// and gets NaN there.
 #include <optional>
 
 #include "kin/frame.hpp"
