@@ -1,6 +1,7 @@
 add_library(kin
   src/affine.cpp
   src/axes.cpp
+  src/block_average.cpp
   src/box.cpp
   src/correlation.cpp
   src/frame.cpp

@@ -15,6 +15,7 @@ endfunction()
 kin_unit_test(libkin_tests
   libkin/affine_test.cpp
   libkin/axes_test.cpp
+  libkin/block_average_test.cpp
   libkin/box_test.cpp
   libkin/correlation_test.cpp
   libkin/frame_test.cpp

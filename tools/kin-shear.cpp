@@ -60,8 +60,9 @@ int main(int argc, char** argv) {
       "pressure P, from a loose random packing; preshear, then one frame every EVERY strain. Units: d = rho = "
       "P = 1, so t_i = 1. Frames carry id type radius x y vx vy omegaz (lab velocities; the box tilt is the "
       "Lees-Edwards offset) and, averaged since the previous frame, sigma_xx sigma_yy sigma_xy (compressive "
-      "positive), friction_coefficient = -sigma_xy/sigma_yy, solid_fraction, coordination. Time step: 1/50 of "
-      "the contact time of the two lightest grains, rounded down to a whole number of steps per frame. "
+      "positive), friction_coefficient = -sigma_xy/sigma_yy, solid_fraction, coordination. Time step: "
+      "1/STEPS_PER_CONTACT of the contact time of the two lightest grains, rounded down to a whole number of "
+      "steps per frame. "
       "Results are identical for a seed whatever --threads.",
       "kin-shear"};
   kin::sim::PlaneShearParameters prm;
@@ -98,6 +99,12 @@ int main(int argc, char** argv) {
   physics.push_back(app.add_option("--stiffness", prm.law.normal_stiffness, "Normal stiffness k_n in units of P")
                         ->capture_default_str()
                         ->check(in_range(10.0, 1e9)));
+  double steps_per_contact = 1.0 / prm.time_step_fraction;
+  physics.push_back(app.add_option("--steps-per-contact", steps_per_contact,
+                                   "Time steps per contact time of the two lightest grains (the time step's fraction "
+                                   "of it: a head-on collision's restitution is exact to 1e-3 at 50)")
+                        ->capture_default_str()
+                        ->check(in_range(5.0, 1e6)));
   app.add_option("-o,--output", output,
                  "Output trajectory (format from the extension: .dump/.lammpstrj, .xyz, .h5; '-' writes an "
                  "extended XYZ stream to stdout)")
@@ -146,6 +153,7 @@ int main(int argc, char** argv) {
       out.replay(*saved, run->frames_done());
     } else {
       out.start();
+      if (app.count("--steps-per-contact") > 0) prm.time_step_fraction = 1.0 / steps_per_contact;
       run = std::make_unique<kin::sim::PlaneShearRun>(prm);
     }
     const auto& p = run->parameters();

@@ -44,5 +44,47 @@ TEST(PowerLaw, RefusesNonPositiveOrTooFewPoints) {
   EXPECT_THROW(fit_power_law(std::vector<double>{1, 2, 3}, std::vector<double>{1, -2, 3}), Error);
 }
 
+// Worked by hand in log space: t = ln x = 0, 1, 2, ln y = 0, 1, 3, log errors 1, 1, 1/2, so
+// weights 1, 1, 4. S = 6, St = 9, Stt = 17, Sy = 13, Sty = 25, D = S Stt - St^2 = 21:
+// n = (S Sty - St Sy) / D = 33/21, ln a = (Stt Sy - St Sty) / D = -4/21, var n = S/D = 2/7,
+// var ln a = Stt/D = 17/21; residuals 4/21, -8/21, 1/21, chi^2 = (16 + 64 + 4) / 441 = 4/21.
+TEST(PowerLaw, WeightedFitEqualsTheHandComputedOne) {
+  const double e = std::exp(1.0);
+  const std::vector<double> x{1.0, e, e * e}, y{1.0, e, e * e * e};
+  const std::vector<double> error{y[0] * 1.0, y[1] * 1.0, y[2] * 0.5};
+  const PowerLawFit fit = fit_power_law(x, y, error);
+  EXPECT_NEAR(fit.exponent, 33.0 / 21.0, 1e-14);
+  EXPECT_NEAR(fit.prefactor, std::exp(-4.0 / 21.0), 1e-14);
+  EXPECT_NEAR(fit.exponent_error, std::sqrt(2.0 / 7.0), 1e-14);
+  EXPECT_NEAR(fit.prefactor_error, std::exp(-4.0 / 21.0) * std::sqrt(17.0 / 21.0), 1e-14);
+  EXPECT_NEAR(fit.chi_squared, 4.0 / 21.0, 1e-14);
+  EXPECT_EQ(fit.error_scale, 1.0);  // chi^2 per degree of freedom 4/21 < 1: no scaling
+  EXPECT_EQ(fit.points, 3u);
+}
+
+// The same points with equal log errors of 0.1: chi^2 = (1/6) / 0.01 = 50/3 over one degree of
+// freedom, so the errors are scaled by sqrt(50/3) and equal the unweighted fit's (whose errors
+// come from the residuals): var n = (1/6) / 2 = 1/12.
+TEST(PowerLaw, WeightedFitScatteredBeyondItsErrorsScalesThem) {
+  const double e = std::exp(1.0);
+  const std::vector<double> x{1.0, e, e * e}, y{1.0, e, e * e * e};
+  const std::vector<double> error{0.1 * y[0], 0.1 * y[1], 0.1 * y[2]};
+  const PowerLawFit w = fit_power_law(x, y, error), u = fit_power_law(x, y);
+  EXPECT_NEAR(w.chi_squared, 50.0 / 3.0, 1e-12);
+  EXPECT_NEAR(w.error_scale, std::sqrt(50.0 / 3.0), 1e-12);
+  EXPECT_NEAR(w.exponent, 1.5, 1e-14);
+  EXPECT_NEAR(w.exponent_error, std::sqrt(1.0 / 12.0), 1e-14);
+  EXPECT_NEAR(w.exponent_error, u.exponent_error, 1e-14);
+  EXPECT_NEAR(w.prefactor_error, u.prefactor_error, 1e-14);
+  EXPECT_TRUE(std::isnan(u.chi_squared));
+}
+
+TEST(PowerLaw, WeightedFitRefusesAnErrorThatIsNotPositive) {
+  const std::vector<double> x{1, 2, 3}, y{1, 2, 3};
+  EXPECT_THROW(fit_power_law(x, y, std::vector<double>{0.1, 0.0, 0.1}), Error);
+  EXPECT_THROW(fit_power_law(x, y, std::vector<double>{0.1, 0.1, std::nan("")}), Error);
+  EXPECT_THROW(fit_power_law(x, y, std::vector<double>{0.1, 0.1}), Error);
+}
+
 }  // namespace
 }  // namespace kin
