@@ -56,9 +56,9 @@ int main(int argc, char** argv) {
       "cubic cells), take the standard deviation of a column over the grains of each cell holding at least "
       "two (NaN values skipped), and average over cells and frames. Cells are taken in the box's own "
       "coordinates (in a Lees-Edwards box they lean with the tilt), a side along an edge measured as a "
-      "fraction of its length Lx, Ly (Lz). --cells tiled: n = max(1, round(L/W)) cells of side L/n per "
-      "edge; --cells exact: cells of side exactly W from the box's lower corner, the strip left at the upper "
-      "edges dropped (or, with --partial, kept as partial cells). The sides used are cell_x, cell_y (cell_z) "
+      "fraction of its length Lx, Ly (Lz). --cells exact (the default, the paper's words): cells of side "
+      "exactly W from the box's lower corner, the strip left at the upper edges dropped (or, with --partial, "
+      "kept as partial cells); --cells tiled: n = max(1, round(L/W)) cells of side L/n per edge. The sides used are cell_x, cell_y (cell_z) "
       "in the table. Output: one row per column and W (in d), with <sigma>, the number of cells, "
       "<sigma>/<sigma>(W_max) and the exact sums; the header gives W0, the W at which the "
       "curve reaches THRESHOLD times its value at the largest W (linear interpolation), for each "
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   int ddof = 0;
   std::optional<double> diameter;
   bool partial = false;
-  std::string cells = "tiled";
+  std::string cells = "exact";
   kin::tools::add_frame_input(app, input);
   app.add_option("-c,--columns", column_list, "Columns (comma-separated), e.g. eps_s,w,eps_v");
   app.add_option("--widths", width_list, "Cell widths in d: a list and/or FIRST:LAST:STEP ranges")

@@ -145,7 +145,7 @@ TEST(Rev, CubicCellsOfA3DBlockFieldFollowTheAnalyticCurveInAnyTilt) {
   EXPECT_EQ(tilted.curve().cells, c.cells);
 }
 
-TEST(Rev, ExactCellsOfBlocksThatDoNotDivideTheBoxFollowTheAnalyticCurve) {
+TEST(Rev, TheDefaultExactCellsOfBlocksThatDoNotDivideTheBoxFollowTheAnalyticCurve) {
   // Blocks of side 4 from the lower corner of a 30 x 30 box: 7 whole blocks and a strip of 2
   // per edge. Exact cells of side 4k from the same corner, the remainder dropped, hold k^2 whole
   // blocks each (W = 8: 3 cells per edge, 24 of 30); tiled cells (30/round(30/W)) straddle them.
@@ -169,7 +169,7 @@ TEST(Rev, ExactCellsOfBlocksThatDoNotDivideTheBoxFollowTheAnalyticCurve) {
     return f;
   };
   const std::vector<double> widths{4, 8, 12};
-  RevAccumulator exact(widths, {.ddof = 0, .cells = RevCells::Exact});
+  RevAccumulator exact(widths);  // the default: exact cells, the strip dropped, ddof 0
   RevAccumulator partial(widths, {.ddof = 0, .cells = RevCells::Exact, .keep_partial = true});
   RevAccumulator tiled(widths, {.ddof = 0, .cells = RevCells::Tiled});
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {

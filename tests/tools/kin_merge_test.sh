@@ -49,7 +49,7 @@ agrees() {
 
 agrees "kin-pdf" kin-pdf -c dvx,eps_s,w --range -0.5:0.5 --bins 40
 agrees "kin-rev" kin-rev -c eps_s,w --widths 2:8:1
-agrees "kin-rev exact cells" kin-rev -c eps_s --widths 2,3.5,5 --cells exact
+agrees "kin-rev tiled cells" kin-rev -c eps_s --widths 2,3.5,5 --cells tiled
 agrees "kin-corr" kin-corr -c dvy --max 6
 # The grid would follow each part's first box (40x42 cells, 40x41 for a later frame).
 agrees "kin-corr --map" kin-corr -c dvy --map --grid-cells 40,42

@@ -7,9 +7,11 @@
 // Cells are taken in the box's own (fractional) coordinates, so in a Lees-Edwards box they are
 // parallelograms with the tilt; a cell's side along edge k is measured as the fraction of the
 // edge times its length L_k (Lx, Ly, Lz). Two readings of "cells of size W":
-//   Exact (the paper's words): cells of side exactly W from the box's lower corner; the strip
-//     of width L - floor(L/W) W left at the upper edge is dropped, or kept as partial cells;
-//   Tiled: n = max(1, round(L/W)) cells of side L/n per edge (whole box, sides near W).
+//   Exact (the paper's words, the default): cells of side exactly W from the box's lower
+//     corner; the strip of width L - floor(L/W) W left at the upper edge is dropped, or kept
+//     as partial cells;
+//   Tiled: n = max(1, round(L/W)) cells of side L/n per edge (whole box, sides near W: at
+//     W = 40 d in a 100 d box they are 50 d or 33 d, and the curve steps where n changes).
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -25,7 +27,7 @@ enum class RevCells { Exact, Tiled };
 
 struct RevOptions {
   int ddof = 0;                      // a cell's sum of squares over n - ddof (0 or 1)
-  RevCells cells = RevCells::Tiled;  // how cells of size W are laid
+  RevCells cells = RevCells::Exact;  // how cells of size W are laid
   bool keep_partial = false;         // Exact: keep the remainder strip as partial cells
 };
 
