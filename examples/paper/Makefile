@@ -9,6 +9,8 @@
 #                             # out/PROFILE-lammps through the same pipelines and figures
 #   make agreement            # LAMMPS's flows against kin-shear's at I = 0.1, 0.01 (10 min at
 #                             # the quick size on 2 cores: out/quick-agreement.tsv)
+#   make timestep             # kin-shear at half its steps per contact against its default
+#                             # (AGREE=1 0.1 0.01: out/quick-timestep.tsv)
 #
 # Every recipe is a pipeline a user can copy and run on their own data. One target per
 # inertial number and analysis: `make -j2` runs them side by side, an interrupted run resumes,
@@ -35,6 +37,14 @@ else
 $(error SIM=$(SIM): the simulators are kin and lammps)
 endif
 JOBS    ?= 2
+# Steps per contact time in kin-shear (its time step; 50 is kin-shear's default).
+STEPS_PER_CONTACT ?= 50
+# Errors: each analysis again on BLOCKS blocks of consecutive frames (--shard K/BLOCKS
+# --shard-by block), the spread of the blocks' values giving each quantity's standard error
+# (kin-blocks); the profiles set BLOCKS, results.md compares the blocks' length with the runs'
+# autocorrelation times.
+BLOCKS  ?= 6
+blocks  := $(shell seq $(BLOCKS))
 # Each simulation on one thread: make -j runs them side by side.
 THREADS ?= 1
 # The last frame's index, for the pictures.
@@ -42,10 +52,11 @@ LAST    := $(shell awk "BEGIN { print int($(STRAIN) / $(EVERY) + 0.5) - 1 }")
 
 runs     = $(foreach i,$(INERTIA),$(OUT)/I$(i)/$(RUN))
 flows    = $(runs:$(RUN)=flow.xyz)
-analyses = $(foreach f,pdf.tsv pairs.tsv rev.tsv corr.tsv zones.tsv rheology.tsv,$(flows:flow.xyz=$(f)))
+analyses = $(foreach f,pdf.tsv pairs.tsv rev.tsv $(rev_variants) corr.tsv zones.tsv rheology.tsv blocks/done,$(flows:flow.xyz=$(f)))
+rev_variants = rev_ddof1.tsv rev_partial.tsv rev_tiled.tsv
 figures  = $(foreach n,1 2 4 5 6 7 8 9,$(OUT)/fig$(n).png)
 
-.PHONY: all clean agreement
+.PHONY: all clean agreement timestep
 .DELETE_ON_ERROR:
 .SECONDARY:
 all: $(OUT)/results.md $(figures)
@@ -57,7 +68,8 @@ $(OUT)/I%/run.xyz: $(TOOLS)/kin-shear profile-$(PROFILE).mk
 	  $(TOOLS)/kin-shear --restart --checkpoint $(@D)/run.ckpt --threads $(THREADS) -o $@; \
 	else \
 	  $(TOOLS)/kin-shear --inertial $* --grains $(GRAINS) --length $(LENGTH) --preshear $(PRESHEAR) \
-	    --strain $(STRAIN) --every $(EVERY) --threads $(THREADS) --checkpoint $(@D)/run.ckpt -o $@; \
+	    --strain $(STRAIN) --every $(EVERY) --steps-per-contact $(STEPS_PER_CONTACT) --threads $(THREADS) \
+	    --checkpoint $(@D)/run.ckpt -o $@; \
 	fi
 
 # The flow from LAMMPS: the same system (lammps/shear.lmp says how each part maps), its
@@ -73,20 +85,44 @@ $(OUT)/I%/flow.xyz: $(OUT)/I%/$(RUN) $(TOOLS)/kin-nonaffine $(TOOLS)/kin-gradien
 	$(TOOLS)/kin-nonaffine -q $(SHEAR) $< | $(TOOLS)/kin-gradient -q -o $@
 
 # PDFs and moments of v_y (fluctuation) and of the rates, in inertial units (Figs. 2, 4, 5).
+PDF_OPTIONS = -c dvy,eps_s,w,eps_v --units inertial $(UNITS)
 $(OUT)/I%/pdf.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-pdf
-	$(TOOLS)/kin-pdf -q -c dvy,eps_s,w,eps_v --fits --bins 80 --units inertial $(UNITS) $< > $@
+	$(TOOLS)/kin-pdf -q $(PDF_OPTIONS) --fits --bins 80 $< > $@
 
 # Pair relative velocities of neighbours closer than 2d (Fig. 2).
+PAIR_PDF_OPTIONS = -c dvy --units inertial --density 1 --pressure 1
 $(OUT)/I%/pairs.tsv: $(OUT)/I%/$(RUN) $(TOOLS)/kin-pairs $(TOOLS)/kin-pdf
-	$(TOOLS)/kin-pairs -q $(SHEAR) $< | $(TOOLS)/kin-pdf -q -c dvy --fits --bins 80 --units inertial --density 1 --pressure 1 > $@
+	$(TOOLS)/kin-pairs -q $(SHEAR) $< | $(TOOLS)/kin-pdf -q $(PAIR_PDF_OPTIONS) --fits --bins 80 > $@
 
-# REV curves and W0 at 95% and 90% (Figs. 7, 8).
+# REV curves and W0 at 95% and 90% (Figs. 7, 8): exact cells of side W, the strip dropped, the
+# cells' sigma with ddof 0; and, for eps_s, the other readings of the paper's text side by side
+# in results.md (ddof 1, the strip kept as partial cells, the box tiled with round(L/W) cells).
+REV_OPTIONS = --widths $(WIDTHS) --threshold 0.95,0.9
 $(OUT)/I%/rev.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-rev
-	$(TOOLS)/kin-rev -q -c eps_s,w,eps_v,dvy --widths $(WIDTHS) --threshold 0.95,0.9 $< > $@
+	$(TOOLS)/kin-rev -q -c eps_s,w,eps_v,dvy $(REV_OPTIONS) $< > $@
+$(OUT)/I%/rev_ddof1.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-rev
+	$(TOOLS)/kin-rev -q -c eps_s $(REV_OPTIONS) --ddof 1 $< > $@
+$(OUT)/I%/rev_partial.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-rev
+	$(TOOLS)/kin-rev -q -c eps_s $(REV_OPTIONS) --partial $< > $@
+$(OUT)/I%/rev_tiled.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-rev
+	$(TOOLS)/kin-rev -q -c eps_s $(REV_OPTIONS) --cells tiled $< > $@
 
 # C(Delta) of v_y along y and its length (Fig. 9).
 $(OUT)/I%/corr.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-corr
 	$(TOOLS)/kin-corr -q -c dvy $< > $@
+
+# The same analyses on each block of frames (one bin: the moments are what the errors need);
+# summarize.sh takes the errors from them with kin-blocks.
+$(OUT)/I%/blocks/done: $(OUT)/I%/flow.xyz $(OUT)/I%/$(RUN) $(TOOLS)/kin-pdf $(TOOLS)/kin-pairs $(TOOLS)/kin-rev $(TOOLS)/kin-corr
+	@mkdir -p $(@D)
+	for k in $(blocks); do \
+	  part="--shard $$k/$(BLOCKS) --shard-by block"; \
+	  $(TOOLS)/kin-pdf -q $$part $(PDF_OPTIONS) --bins 1 $< > $(@D)/pdf.$$k.tsv && \
+	  $(TOOLS)/kin-pairs -q $$part $(SHEAR) $(@D)/../$(RUN) | $(TOOLS)/kin-pdf -q $(PAIR_PDF_OPTIONS) --bins 1 > $(@D)/pairs.$$k.tsv && \
+	  $(TOOLS)/kin-rev -q $$part -c eps_s,w,eps_v,dvy $(REV_OPTIONS) $< > $(@D)/rev.$$k.tsv && \
+	  $(TOOLS)/kin-corr -q $$part -c dvy $< > $(@D)/corr.$$k.tsv || exit 1; \
+	done
+	touch $@
 
 # Hot and cold zones of the three rates, the last frame's fields on a grid (Fig. 6).
 $(OUT)/I%/zones.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-zones $(TOOLS)/kin-grid
@@ -95,16 +131,21 @@ $(OUT)/I%/zones.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-zones $(TOOLS)/kin-grid
 	  $(TOOLS)/kin-grid -q -c $$c --cell 1 --frames $(LAST): $(@D)/zoned.xyz > $(@D)/grid_$$c.tsv; done
 	$(TOOLS)/kin-convert -q --frames $(LAST): --columns id,x,y,dvx,dvy --to extxyz $< $(@D)/arrows.xyz
 
-# Macroscopic friction and solid fraction of the run: the means over frames of their metadata.
-$(OUT)/I%/rheology.tsv: $(OUT)/I%/$(RUN) $(TOOLS)/kin-meta lammps/rheology.sh
+# Macroscopic friction and solid fraction of the run: the frames' metadata as a table (LAMMPS:
+# its fix ave/time file), then their means with errors from BLOCKS blocks and their
+# autocorrelation times (kin-blocks).
+RHEOLOGY = friction_coefficient,solid_fraction,coordination,sigma_yy
+$(OUT)/I%/frames.tsv: $(OUT)/I%/$(RUN) $(TOOLS)/kin-meta lammps/rheology.sh
 ifeq ($(SIM),lammps)
 	lammps/rheology.sh $(@D)/run.rheology > $@
 else
-	$(TOOLS)/kin-meta -q --mean -k friction_coefficient,solid_fraction,coordination,sigma_yy $< > $@
+	$(TOOLS)/kin-meta -q -k $(RHEOLOGY) $< > $@
 endif
+$(OUT)/I%/rheology.tsv: $(OUT)/I%/frames.tsv $(TOOLS)/kin-blocks
+	$(TOOLS)/kin-blocks -q -c $(RHEOLOGY) --blocks $(BLOCKS) $< > $@
 
-$(OUT)/summary.tsv: $(analyses) summarize.sh
-	./summarize.sh $(OUT) $(INERTIA) > $@
+$(OUT)/summary.tsv: $(analyses) summarize.sh $(TOOLS)/kin-blocks
+	TOOLS=$(TOOLS) ./summarize.sh $(OUT) $(INERTIA) > $@
 
 $(OUT)/results.md: $(OUT)/summary.tsv results.sh $(TOOLS)/kin-fit
 	TOOLS=$(TOOLS) SIMULATOR=$(if $(filter lammps,$(SIM)),"LAMMPS (lammps/shear.lmp on $(RANKS) ranks)",kin-shear) ./results.sh $(OUT) $(PROFILE) > $@
@@ -115,11 +156,21 @@ $(OUT)/fig%.png: fig%.gp $(OUT)/summary.tsv common.gp
 # Do LAMMPS's flows (SIM=lammps) agree with kin-shear's? mu, phi, sigma(v_y) and sigma(eps_s)
 # at the inertial numbers AGREE, with block-average errors (agreement.sh); exit 1 if not.
 AGREE ?= 0.1 0.01
+agreed = $(foreach i,$(AGREE),$(1)/I$(i)/pdf.tsv $(1)/I$(i)/rheology.tsv $(1)/I$(i)/blocks/done)
 agreement: out/$(PROFILE)-agreement.tsv
 out/$(PROFILE)-agreement.tsv: agreement.sh
-	$(MAKE) SIM=kin $(foreach i,$(AGREE),out/$(PROFILE)/I$(i)/flow.xyz out/$(PROFILE)/I$(i)/run.xyz)
-	$(MAKE) SIM=lammps $(foreach i,$(AGREE),out/$(PROFILE)-lammps/I$(i)/flow.xyz)
+	$(MAKE) SIM=kin $(call agreed,out/$(PROFILE))
+	$(MAKE) SIM=lammps $(call agreed,out/$(PROFILE)-lammps)
 	TOOLS=$(TOOLS) ./agreement.sh out/$(PROFILE) out/$(PROFILE)-lammps $(AGREE) > $@.part
+	mv $@.part $@
+
+# Does kin-shear's time step matter? The same flows at STEPS_PER_CONTACT=25 (half the default
+# steps) against the default's, as make agreement compares LAMMPS's.
+timestep: out/$(PROFILE)-timestep.tsv
+out/$(PROFILE)-timestep.tsv: agreement.sh
+	$(MAKE) SIM=kin $(call agreed,out/$(PROFILE))
+	$(MAKE) SIM=kin STEPS_PER_CONTACT=25 OUT=out/$(PROFILE)-dt25 $(call agreed,out/$(PROFILE)-dt25)
+	TOOLS=$(TOOLS) ./agreement.sh out/$(PROFILE) out/$(PROFILE)-dt25 $(AGREE) > $@.part
 	mv $@.part $@
 
 clean:

@@ -2,10 +2,10 @@
 load "common.gp"
 set multiplot layout 1,2
 pick(c) = strcol(1) eq c ? 1 : 1/0
-set xlabel "W / d"
+set xlabel "cell side W / d"
 set ylabel "<sigma>(W) / <sigma>(W_max)"
 set title "REV curves, eps_s"
-plot for [k=1:n_runs] run(k)."/rev.tsv" using 2:($5*pick("eps_s")) with linespoints pt 7 ps 0.4 title label(k), \
+plot for [k=1:n_runs] run(k)."/rev.tsv" using 6:($5*pick("eps_s")) with linespoints pt 7 ps 0.4 title label(k), \
      0.95 lc "gray" dt 2 notitle
 set logscale xy
 set xlabel "I"

@@ -7,3 +7,5 @@ PRESHEAR = 5
 STRAIN   = 15
 EVERY    = 0.05
 WIDTHS   = 2:40:1
+# 6 blocks of 50 frames (2.5 strains each)
+BLOCKS   = 6

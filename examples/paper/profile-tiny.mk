@@ -7,3 +7,4 @@ PRESHEAR = 1
 STRAIN   = 1
 EVERY    = 0.1
 WIDTHS   = 2:8:1
+BLOCKS   = 5

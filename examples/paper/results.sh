@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # The paper's fitted laws from summary.tsv (kin-fit: y = a x^n by least squares in log space,
-# with standard errors), beside the paper's values; writes OUT/results.tsv and prints
-# results.md. Usage: TOOLS=... results.sh OUT PROFILE
+# each point weighted by its block-average error, with standard errors), beside the paper's
+# values; writes OUT/results.tsv and prints results.md. Usage: TOOLS=... results.sh OUT PROFILE
 set -euo pipefail
 out=$1 profile=$2
 summary=$out/summary.tsv
-fit() {  # fit Y: prints "a a_err n n_err r2 points"; kin-fit's failure (fewer than three
-  # inertial numbers, a value <= 0) stops the script with its reason.
+fit() {  # fit Y [ERROR]: prints "a a_err n n_err r2 points chi2 scale" (chi2, scale "-" unweighted);
+  # kin-fit's failure (fewer than three inertial numbers, a value or an error <= 0) stops the
+  # script with its reason.
   local table
-  table=$("$TOOLS/kin-fit" -q -x I -y "$1" "$summary")
+  table=$("$TOOLS/kin-fit" -q -x I -y "$1" ${2:+-e "$2"} "$summary")
   grep -v '^#' <<< "$table" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-    { print $c["prefactor"], $c["prefactor_error"], $c["exponent"], $c["exponent_error"], $c["r_squared"], $c["points"] }'
+    { print $c["prefactor"], $c["prefactor_error"], $c["exponent"], $c["exponent_error"], $c["r_squared"], $c["points"],
+        ("chi_squared" in c) ? $c["chi_squared"] : "-", ("error_scale" in c) ? $c["error_scale"] : "-" }'
 }
 col() { grep -v '^#' "$summary" | awk -F'\t' -v c="$1" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == c) n = k; next } { print $n }'; }
 lowest() { grep -v '^#' "$summary" | awk -F'\t' -v c="$1" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == c) n = k; next } NR == 2 { print $1, $n }'; }
@@ -20,12 +22,14 @@ within() {  # value error paper: "yes" if |value - paper| <= 2 error
 {
   echo "# tool=results.sh"
   echo "# profile=$profile"
-  printf "law\tquantity\tprefactor\tprefactor_error\texponent\texponent_error\tr_squared\tpoints\tpaper_prefactor\tpaper_exponent\n"
-  row() {
+  echo "# types=text text real real real real real integer real real text text"
+  printf "law\tquantity\tprefactor\tprefactor_error\texponent\texponent_error\tr_squared\tpoints\tchi_squared\terror_scale\tpaper_prefactor\tpaper_exponent\n"
+  row() {  # row LAW QUANTITY PAPER_A PAPER_N [unweighted]
     local fitted
-    fitted=$(fit "$2")
-    read -r a ae n ne r2 pts <<< "$fitted"
-    printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n" "$1" "$2" "$a" "$ae" "$n" "$ne" "$r2" "$pts" "$3" "$4"
+    fitted=$(fit "$2" "$([ "${5-}" = unweighted ] || echo "$2_error")")
+    read -r a ae n ne r2 pts chi2 scale <<< "$fitted"
+    [ "$chi2" = - ] && chi2=nan scale=nan
+    printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n" "$1" "$2" "$a" "$ae" "$n" "$ne" "$r2" "$pts" "$chi2" "$scale" "$3" "$4"
   }
   row "eq3" sigma_vy 0.50 0.60
   row "eq3" sigma_pair_vy 0.50 0.60
@@ -38,41 +42,88 @@ within() {  # value error paper: "yes" if |value - paper| <= 2 error
   row "eq7" W0_eps_v 4.5 -0.25
   row "eq7" W0_vy 9 -0.25
   row "appB" ell - -
+  # The other readings of the REV text (no block errors: fitted unweighted).
+  row "eq7" W0_eps_s_ddof1 4.5 -0.25 unweighted
+  row "eq7" W0_eps_s_partial 4.5 -0.25 unweighted
+  row "eq7" W0_eps_s_tiled 4.5 -0.25 unweighted
 } > "$out/results.tsv"
 
 echo "# Reproduction of Shekari, Marks & Rognon (2023): results ($profile profile)"
 echo
 echo "Made by \`examples/paper/Makefile\` (PROFILE=$profile) on $(date -u +%F) from ${SIMULATOR:-kin-shear} runs at I = $(col I | tr '\n' ' ')."
-echo "Fits are y = a I^n by least squares in log space (kin-fit), with one standard error."
-echo "\"Agrees\" means within two standard errors of the paper's value (which the paper gives without error)."
+echo "Fits are y = a I^n by least squares in log space (kin-fit), each point weighted by its standard error"
+echo "from blocks of consecutive frames (below); the fit's errors come from the points' errors, scaled by"
+echo "sqrt(chi^2/(N-2)) where the points scatter beyond them (scale > 1: the power law does not hold within"
+echo "the errors). \"Agrees\" means within two of the fit's standard errors of the paper's value (which the"
+echo "paper gives without error)."
 echo
-echo "| law | quantity | a | n | R^2 | paper a | paper n | a agrees | n agrees |"
-echo "|---|---|---|---|---|---|---|---|---|"
-grep -v '^#' "$out/results.tsv" | tail -n +2 | while IFS=$'\t' read -r law q a ae n ne r2 pts pa pn; do
+echo "| law | quantity | a | n | R^2 | chi^2 | scale | paper a | paper n | a agrees | n agrees |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|"
+grep -v '^#' "$out/results.tsv" | tail -n +2 | while IFS=$'\t' read -r law q a ae n ne r2 pts chi2 scale pa pn; do
   ya=$( [ "$pa" = - ] && echo - || within "$a" "$ae" "$pa")
   yn=$( [ "$pn" = - ] && echo - || within "$n" "$ne" "$pn")
   if [ "$a" = nan ]; then
-    printf "| %s | %s | - | - | - | %s | %s | - | - |\n" "$law" "$q" "$pa" "$pn"
+    printf "| %s | %s | - | - | - | - | - | %s | %s | - | - |\n" "$law" "$q" "$pa" "$pn"
     continue
   fi
-  printf "| %s | %s | %.3g +- %.2g | %.3g +- %.2g | %.3f | %s | %s | %s | %s |\n" "$law" "$q" "$a" "$ae" "$n" "$ne" "$r2" "$pa" "$pn" "$ya" "$yn"
+  printf "| %s | %s | %.3g +- %.2g | %.3g +- %.2g | %.3f | %.3g | %.3g | %s | %s | %s | %s |\n" "$law" "$q" "$a" "$ae" "$n" "$ne" "$r2" "$chi2" "$scale" "$pa" "$pn" "$ya" "$yn"
 done
 echo
-echo "The paper gives beta = 1.48 in its text and 0.23 in the caption of its Fig. 5 (m = 0.70 in both)."
+echo "## Errors"
 echo
+read -r blocks block_frames <<< "$(grep -v '^#' "$summary" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next } NR == 2 { print $c["blocks"], $c["block_frames"] }')"
+echo "Each run's quantities are measured again on $blocks blocks of $block_frames consecutive frames (\`--shard K/$blocks"
+echo "--shard-by block\`), and a quantity's standard error is the standard deviation of its $blocks block values"
+echo "over sqrt($blocks) (\`kin-blocks\`). That holds when the blocks are longer than the time over which the"
+echo "flow remembers its state: the integrated autocorrelation times of the frames' friction and solid"
+echo "fraction (in frames; Sokal's window) are below. Where a block is not several times longer, the error is"
+echo "too small, and the agreement claims above are too strict."
+echo
+echo "| I | mu | phi | tau(mu) / frames | tau(phi) / frames | block / frames |"
+echo "|---|---|---|---|---|---|"
+grep -v '^#' "$summary" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
+  { printf "| %s | %.4f +- %.2g | %.4f +- %.2g | %.2g | %.2g | %s |\n", $1, $c["mu"], $c["mu_error"], $c["phi"], $c["phi_error"],
+      $c["tau_mu_frames"], $c["tau_phi_frames"], $c["block_frames"] }'
+echo
+echo "## The REV size under each reading of the text"
+echo
+echo "The paper splits the flow into \"square cells of size W\" and normalises by <sigma>(W = 40 d); it does"
+echo "not say how a box that W does not divide is split, nor whether a cell's standard deviation divides by"
+echo "n or n - 1 (MATLAB's \`std\` divides by n - 1). W0(eps_s) at 95% under each reading, and eq. 7 fitted to"
+echo "each (the default weighted by its block errors, the others unweighted). None is chosen by how close it"
+echo "comes to the paper."
+echo
+echo "| I | exact, strip dropped, ddof 0 (default) | ddof 1 | strip kept as partial cells | tiled round(L/W) |"
+echo "|---|---|---|---|---|"
+grep -v '^#' "$summary" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
+  { printf "| %s | %.2f +- %.2g | %.2f | %.2f | %.2f |\n", $1, $c["W0_eps_s"], $c["W0_eps_s_error"], $c["W0_eps_s_ddof1"],
+      $c["W0_eps_s_partial"], $c["W0_eps_s_tiled"] }'
+echo
+grep -v '^#' "$out/results.tsv" | awk -F'\t' '$2 ~ /^W0_eps_s(_ddof1|_partial|_tiled)?$/ {
+  printf "- %s: W0 = %.3g I^(%.3g +- %.2g)\n", $2, $3, $5, $6 }'
+echo
+echo "## Where the reproduction and the paper differ"
+echo
+law() { grep -v '^#' "$out/results.tsv" | awk -F'\t' -v q="$1" '$2 == q { printf "%.3g +- %.2g", $5, $6 }'; }
+echo "- Eq. 6's prefactor: the paper gives beta = 1.48 in its text and 0.23 in the caption of its Fig. 5 (m ="
+echo "  0.70 in both); the table above compares with the text's."
+echo "- Eq. 3: the paper fits one law to the grain and the pair velocities; here the grain exponent is"
+echo "  $(law sigma_vy) and the pair exponent $(law sigma_pair_vy)."
 read -r lowest_i kurt <<< "$(lowest kurtosis_pair_vy)"
 read -r _ kurt_grain <<< "$(lowest kurtosis_vy)"
-printf "Kurtosis at the lowest I (%s): pair v_y %.3g, grain v_y %.3g (the paper: grain velocities\n" "$lowest_i" "$kurt" "$kurt_grain"
-echo "normal, kurtosis 3; pair velocities exponential at low I, whose kurtosis is 6)."
+read -r _ kurt_grain_error <<< "$(lowest kurtosis_vy_error)"
+read -r _ kurt_error <<< "$(lowest kurtosis_pair_vy_error)"
+printf -- "- At the lowest I (%s) the grain v_y has kurtosis %.3g +- %.2g where the paper calls grain velocities\n" "$lowest_i" "$kurt_grain" "$kurt_grain_error"
+printf "  normal (kurtosis 3); the pair v_y's is %.3g +- %.2g (an exponential distribution's is 6).\n" "$kurt" "$kurt_error"
+echo "- The dilation rate's exponent: sigma(eps_v) ~ I^$(law sigma_eps_v) against the paper's 0.70 for all three"
+echo "  rates (eps_s: $(law sigma_eps_s), w: $(law sigma_w))."
+echo "- The REV size: W0(eps_s) ~ I^$(law W0_eps_s) against the paper's -0.25 (the readings above differ among themselves)."
 echo
 echo "| I | <eps_s>/gdot | <w>/gdot | <eps_v>/gdot | mu | phi | z | W0(eps_s) | ell |"
 echo "|---|---|---|---|---|---|---|---|---|"
 grep -v '^#' "$summary" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-  { printf "| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f |\n", $1, $c["mean_eps_s_over_gdot"],
-      $c["mean_w_over_gdot"], $c["mean_eps_v_over_gdot"], $c["mu"], $c["phi"], $c["coordination"], $c["W0_eps_s"], $c["ell"] }'
+  { printf "| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f +- %.2g |\n", $1, $c["mean_eps_s_over_gdot"],
+      $c["mean_w_over_gdot"], $c["mean_eps_v_over_gdot"], $c["mu"], $c["phi"], $c["coordination"], $c["W0_eps_s"], $c["ell"], $c["ell_error"] }'
 echo
-echo "The paper: <eps_s> = <w> = gdot/2 and <eps_v> = 0. For the rheology, da Cruz et al. (2005, Phys. Rev. E"
-echo "72, 021309), 2D disks in plane shear: mu and phi linear in I in the dense regime, mu = mu_min + b I and"
-echo "phi = phi_max - a I, with mu_min about 0.25-0.3, b about 1, phi_max about 0.80-0.82, a about 0.3"
-echo "(their contact friction 0.4; kin-shear's is 0.5). These reference values are quoted from memory of"
-echo "that paper, not checked against it here."
+echo "The paper: <eps_s> = <w> = gdot/2 and <eps_v> = 0. No reference values of mu(I) and phi(I) are quoted"
+echo "here: the only ones this file gave were from memory, and were not checked."

@@ -1,28 +1,45 @@
 #!/usr/bin/env bash
-# One row per inertial number from the per-run tables: the quantities the paper fits and plots.
-# Usage: summarize.sh OUT I...
+# One row per inertial number from the per-run tables: the quantities the paper fits and plots,
+# then their standard errors from blocks of consecutive frames (kin-blocks on the blocks/
+# tables), the W0 of eps_s under the other readings of the REV text, and the runs'
+# autocorrelation times. Usage: TOOLS=... summarize.sh OUT I...
 set -euo pipefail
 out=$1
 shift
-# meta TABLE KEY: a kin table's '# KEY=value'; field TABLE COLUMN [A B]: COLUMN of its first
-# row (or of the row whose columns a and b are A and B); both fail when there is none.
+tools=${TOOLS:+$TOOLS/}
+# meta TABLE KEY: a kin table's '# KEY=value'; cell TABLE COLUMN [NAME VALUE]...: COLUMN of the
+# first row (whose column NAME is VALUE, for each pair); both fail when there is none.
 meta() { sed -n "s/^# $2=//p" "$1" | head -1 | grep . || { echo "summarize.sh: $1: no '# $2='" >&2; exit 1; }; }
-field() {
-  grep -v '^#' "$1" | awk -F'\t' -v c="$2" -v a="${3-}" -v b="${4-}" '
-    NR == 1 { for (k = 1; k <= NF; k++) col[$k] = k; if (!(c in col)) exit 1; next }
-    a == "" || ($col["a"] == a && $col["b"] == b) { print $col[c]; found = 1; exit }
-    END { exit !found }' || { echo "summarize.sh: $1: no column '$2'${3:+ in row $3 $4}" >&2; exit 1; }
+cell() {
+  local table=$1 column=$2
+  shift 2
+  grep -v '^#' "$table" | awk -F'\t' -v c="$column" -v want="$*" '
+    NR == 1 { for (k = 1; k <= NF; k++) col[$k] = k; if (!(c in col)) exit 1; n = split(want, m, " "); next }
+    { ok = 1; for (q = 1; q < n; q += 2) if (!(m[q] in col) || $col[m[q]] != m[q + 1]) ok = 0
+      if (ok) { print $col[c]; found = 1; exit } }
+    END { exit !found }' || { echo "summarize.sh: $table: no column '$column'${*:+ in a row with $*}" >&2; exit 1; }
+}
+# error FAMILY KEY: the standard error of KEY from the run's block tables blocks/FAMILY.K.tsv.
+error() {
+  local blocks
+  blocks=$("${tools}kin-blocks" -q -k "$2" "$d"/blocks/"$1".*.tsv)
+  cell <(echo "$blocks") error quantity "$2"
 }
 echo "# tool=summarize.sh"
 echo "# runs=$*"
-printf "I\tsigma_vy\tsigma_pair_vy\tkurtosis_vy\tkurtosis_pair_vy\tsigma_eps_s\tsigma_w\tsigma_eps_v"
-printf "\tmean_eps_s_over_gdot\tmean_w_over_gdot\tmean_eps_v_over_gdot\tW0_eps_s\tW0_eps_s_90\tW0_w\tW0_eps_v\tW0_vy"
-printf "\tell\tmu\tphi\tcoordination\tzones_eps_s_w\tzones_eps_s_eps_v\tzones_w_eps_v\n"
+names=(I sigma_vy sigma_pair_vy kurtosis_vy kurtosis_pair_vy sigma_eps_s sigma_w sigma_eps_v
+  mean_eps_s_over_gdot mean_w_over_gdot mean_eps_v_over_gdot W0_eps_s W0_eps_s_90 W0_w W0_eps_v W0_vy
+  ell mu phi coordination zones_eps_s_w zones_eps_s_eps_v zones_w_eps_v
+  sigma_vy_error sigma_pair_vy_error kurtosis_vy_error kurtosis_pair_vy_error sigma_eps_s_error
+  sigma_w_error sigma_eps_v_error W0_eps_s_error W0_eps_s_90_error W0_w_error W0_eps_v_error W0_vy_error
+  ell_error mu_error phi_error W0_eps_s_ddof1 W0_eps_s_partial W0_eps_s_tiled
+  blocks block_frames tau_mu_frames tau_phi_frames)
+(IFS=$'\t'; echo "${names[*]}")
 # Each cell is taken in an assignment, so that a missing key or column stops the script (set -e
 # does not see a failure inside printf's arguments).
 for I in "$@"; do
   d=$out/I$I
-  p=$d/pdf.tsv r=$d/rev.tsv
+  p=$d/pdf.tsv r=$d/rev.tsv h=$d/rheology.tsv
   # Rates are in 1/t_i and t_i = 1 in kin-shear's units, so gdot = I.
   ratio() { awk -v a="$1" -v b="$I" 'BEGIN { printf "%.17g", a / b }'; }
   row=("$I")
@@ -37,9 +54,21 @@ for I in "$@"; do
   done
   for key in eps_s.W0_0.95 eps_s.W0_0.9 w.W0_0.95 eps_v.W0_0.95 dvy.W0_0.95; do row+=("$(meta "$r" $key)"); done
   row+=("$(meta "$d/corr.tsv" ell)")
-  for column in friction_coefficient solid_fraction coordination; do row+=("$(field "$d/rheology.tsv" $column)"); done
-  row+=("$(field "$d/zones.tsv" ratio eps_s w)")
-  row+=("$(field "$d/zones.tsv" ratio eps_s eps_v)")
-  row+=("$(field "$d/zones.tsv" ratio w eps_v)")
+  for q in friction_coefficient solid_fraction coordination; do row+=("$(cell "$h" mean quantity $q)"); done
+  row+=("$(cell "$d/zones.tsv" ratio a eps_s b w)")
+  row+=("$(cell "$d/zones.tsv" ratio a eps_s b eps_v)")
+  row+=("$(cell "$d/zones.tsv" ratio a w b eps_v)")
+  row+=("$(error pdf dvy.std)")
+  row+=("$(error pairs dvy.std)")
+  row+=("$(error pdf dvy.kurtosis)")
+  row+=("$(error pairs dvy.kurtosis)")
+  for key in eps_s.std w.std eps_v.std; do row+=("$(error pdf $key)"); done
+  for key in eps_s.W0_0.95 eps_s.W0_0.9 w.W0_0.95 eps_v.W0_0.95 dvy.W0_0.95; do row+=("$(error rev $key)"); done
+  row+=("$(error corr ell)")
+  for q in friction_coefficient solid_fraction; do row+=("$(cell "$h" error quantity $q)"); done
+  for variant in ddof1 partial tiled; do row+=("$(meta "$d/rev_$variant.tsv" eps_s.W0_0.95)"); done
+  row+=("$(cell "$h" blocks quantity friction_coefficient)")
+  row+=("$(cell "$h" block_length quantity friction_coefficient)")
+  for q in friction_coefficient solid_fraction; do row+=("$(cell "$h" autocorrelation_time quantity $q)"); done
   (IFS=$'\t'; echo "${row[*]}")
 done

@@ -39,13 +39,19 @@ grep -v '^#' $dir/summary.tsv | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) 
     need("sigma_eps_s", 1e-4, 100); need("sigma_w", 1e-4, 100); need("sigma_eps_v", 1e-4, 100)
     need("mean_eps_s_over_gdot", 0.3, 0.7); need("mean_w_over_gdot", 0.3, 0.7); need("mean_eps_v_over_gdot", -0.5, 0.5)
     need("W0_eps_s", 2, 8); need("W0_w", 2, 8); need("W0_vy", 2, 8); need("ell", 0, 20)
-    need("mu", 0.05, 1.5); need("phi", 0.3, 0.9); need("coordination", 0, 6) }
+    need("mu", 0.05, 1.5); need("phi", 0.3, 0.9); need("coordination", 0, 6)
+    need("W0_eps_s_ddof1", 2, 8); need("W0_eps_s_partial", 2, 8); need("W0_eps_s_tiled", 2, 8)
+    # Every error from the blocks is positive (the fits weigh by it) and below its value.
+    for (k in c) if (k ~ /_error$/) { v = substr(k, 1, length(k) - 6); need(k, 1e-12, $c[v]) } }
   END { exit bad }' || fail=1
 # Every law in results.tsv comes from kin-fit over the three inertial numbers: a finite
 # prefactor and exponent with finite errors, and 3 points.
 grep -v '^#' $dir/results.tsv | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
   { for (k = 3; k <= 6; ++k) if (!($k == $k + 0) || $k == "nan" || $k == "inf") { print "FAIL: results.tsv: " $0; bad = 1 }
-    if ($c["points"] != 3) { print "FAIL: results.tsv: " $c["quantity"] " fitted on " $c["points"] " points"; bad = 1 } }
+    if ($c["points"] != 3) { print "FAIL: results.tsv: " $c["quantity"] " fitted on " $c["points"] " points"; bad = 1 }
+    # The laws with block errors are weighted fits: chi^2 and the scale factor come with them.
+    if ($c["quantity"] !~ /_(ddof1|partial|tiled)$/ && !($c["chi_squared"] >= 0 && $c["error_scale"] >= 1)) {
+      print "FAIL: results.tsv: " $c["quantity"] " is not a weighted fit"; bad = 1 } }
   END { exit bad }' || fail=1
 grep -q "| eq3 | sigma_vy |" $dir/results.md || { echo "FAIL: results.md has no eq. (3) row"; fail=1; }
 [ "$fail" -eq 0 ] && echo "paper Makefile, tiny profile ($sim): all figures and tables, numbers in range"
