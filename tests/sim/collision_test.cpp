@@ -19,7 +19,8 @@ struct Outcome {
 
 // Grain 0 at rest, grain 1 coming at it along -x, spinning so that its contact point slides
 // along +y at vt, in a large periodic box without shear; run until they separate.
-Outcome collide(const ContactLaw& law, double r0, double r1, double vn, double vt) {
+Outcome collide(const ContactLaw& law, double r0, double r1, double vn, double vt,
+                double time_step_fraction = SimulationOptions{}.time_step_fraction) {
   Box box;
   box.lo = {0.0, 0.0, -0.5};
   box.lengths = {40.0, 40.0, 1.0};
@@ -30,6 +31,7 @@ Outcome collide(const ContactLaw& law, double r0, double r1, double vn, double v
   p.omega[1] = -vt / r1;  // the contact point of 1 slides along +y at vt
   SimulationOptions o;
   o.law = law;
+  o.time_step_fraction = time_step_fraction;
   Simulation sim(box, p, o);
   // The engine reorders grains as they move: look them up by id.
   auto contact_velocities = [&](double& n_rel, double& t_rel) {
@@ -88,6 +90,21 @@ TEST(Collision, HeadOnGivesTheRestitutionCoefficient) {
       const Outcome o = collide(law, radii.first, radii.second, 1.0, 0.0);
       EXPECT_NEAR(-o.vn_after / o.vn_before, e, 1e-3) << "e=" << e << " radii " << radii.first << "," << radii.second;
       EXPECT_NEAR(std::abs(o.jt), 0.0, 1e-12);
+    }
+  }
+}
+
+// kin-shear --steps-per-contact 25 (half the default steps): the scheme is second order, so the
+// error grows fourfold (measured: -7.3e-4 at 50 steps, -3.0e-3 at 25 for e = 0.5, equal disks;
+// at most -3.3e-3, e = 0.2), still within 5e-3 of e.
+TEST(Collision, HalfTheStepsPerContactStillGiveTheRestitutionTo5e3) {
+  for (const double e : {0.5, 0.2, 0.9}) {
+    for (const auto& radii : {std::pair{0.5, 0.5}, std::pair{0.4, 0.6}}) {
+      ContactLaw law;
+      law.restitution = e;
+      const Outcome half = collide(law, radii.first, radii.second, 1.0, 0.0, 1.0 / 25.0);
+      EXPECT_NEAR(-half.vn_after / half.vn_before, e, 5e-3)
+          << "e=" << e << " radii " << radii.first << "," << radii.second;
     }
   }
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every table a kin tool writes is read back by kin's table reader with the types its
+# Every table a kin tool writes (kin-fit weighted too) is read back by kin's table reader with the types its
 # '# types=' line declares (kin-info lists the columns it read as name:type), and a table is
 # written whole: its rows have as many cells as it has names.
 TOOLS=$1
@@ -17,7 +17,9 @@ cd "$work"
 "$TOOLS/kin-grid" -q -c eps_s --cell 1 grad.xyz > grid.tsv
 "$TOOLS/kin-meta" -q run.xyz > meta.tsv
 "$TOOLS/kin-merge" -q rev.tsv > merged.tsv
-for t in pdf pairs rev fit corr map zones grid meta merged; do
+"$TOOLS/kin-blocks" -q -c friction_coefficient --blocks 2 meta.tsv > blocks.tsv
+"$TOOLS/kin-fit" -q -x W -y sigma -e cells rev.tsv > weighted.tsv
+for t in pdf pairs rev fit corr map zones grid meta merged blocks weighted; do
   want=$(awk -F'\t' '/^# types=/ { n = split(substr($0, 9), ty, " ") } !/^#/ && !seen { seen = 1
     for (k = 1; k <= NF; k++) print $k ":" ty[k] }' "$t.tsv" | sort | tr '\n' ' ')
   expect_status 0 "$TOOLS/kin-info" "$t.tsv"
