@@ -114,7 +114,7 @@ rc=$results/rev_corr.tsv
   echo "# tool=bench/run.sh rev+corr n=$n frames=$frames column=vy widths=2..40d deltas=0..20d/0.5d"
   printf "what\tseconds\tframes\tseconds_per_frame\n"
   t=$(best_of_3 "$build/tools/kin-pdf" -q -c vy --range -1:1 "$xyz"); printf "kin-pdf (reading, for scale)\t%s\t%s\t-\n" "$t" "$frames"
-  t=$(best_of_3 "$build/tools/kin-rev" -q -c vy "$xyz"); printf "kin-rev, 39 widths\t%s\t%s\t-\n" "$t" "$frames"
+  t=$(best_of_3 "$build/tools/kin-rev" -q -c vy --cells tiled "$xyz"); printf "kin-rev, 39 widths\t%s\t%s\t-\n" "$t" "$frames"
   t=$(best_of_3 "$build/tools/kin-corr" -q -c vy --frames 0:10 "$xyz"); printf "kin-corr, 41 deltas\t%s\t10\t-\n" "$t"
   if /usr/bin/python3 -c "import scipy" 2> /dev/null; then
     py() { env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE /usr/bin/python3 "$here/rev_corr_numpy.py" "$@"; }

@@ -93,11 +93,15 @@ echo "n or n - 1 (MATLAB's \`std\` divides by n - 1). W0(eps_s) at 95% under eac
 echo "each (the default weighted by its block errors, the others unweighted). None is chosen by how close it"
 echo "comes to the paper."
 echo
-echo "| I | exact, strip dropped, ddof 0 (default) | ddof 1 | strip kept as partial cells | tiled round(L/W) |"
-echo "|---|---|---|---|---|"
+echo "The last two columns: the cells a frame has at the largest width, which set the curve's"
+echo "normalisation <sigma>(W_max): exact cells of W_max in a box less than 2 W_max high are one row, and"
+echo "the curve's end then rests on few cells (a box of the paper's 100 d has 4 such cells a frame)."
+echo
+echo "| I | exact, strip dropped, ddof 0 (default) | ddof 1 | strip kept as partial cells | tiled round(L/W) | cells at W_max, exact | tiled |"
+echo "|---|---|---|---|---|---|---|"
 grep -v '^#' "$summary" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-  { printf "| %s | %.2f +- %.2g | %.2f | %.2f | %.2f |\n", $1, $c["W0_eps_s"], $c["W0_eps_s_error"], $c["W0_eps_s_ddof1"],
-      $c["W0_eps_s_partial"], $c["W0_eps_s_tiled"] }'
+  { printf "| %s | %.2f +- %.2g | %.2f | %.2f | %.2f | %g | %g |\n", $1, $c["W0_eps_s"], $c["W0_eps_s_error"], $c["W0_eps_s_ddof1"],
+      $c["W0_eps_s_partial"], $c["W0_eps_s_tiled"], $c["cells_at_W_max"], $c["cells_at_W_max_tiled"] }'
 echo
 grep -v '^#' "$out/results.tsv" | awk -F'\t' '$2 ~ /^W0_eps_s(_ddof1|_partial|_tiled)?$/ {
   printf "- %s: W0 = %.3g I^(%.3g +- %.2g)\n", $2, $3, $5, $6 }'

@@ -25,6 +25,12 @@ error() {
   blocks=$("${tools}kin-blocks" -q -k "$2" "$d"/blocks/"$1".*.tsv)
   cell <(echo "$blocks") error quantity "$2"
 }
+# per_frame_cells_at_largest TABLE: eps_s's cells per frame at the largest width of a kin-rev table.
+per_frame_cells_at_largest() {
+  grep -v '^#' "$1" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
+    $c["column"] == "eps_s" && $c["W"] + 0 >= w { w = $c["W"] + 0; n = $c["cells"] / $c["frames"] }
+    END { if (w == 0) exit 1; printf "%.17g", n }' || { echo "summarize.sh: $1: no eps_s rows" >&2; exit 1; }
+}
 echo "# tool=summarize.sh"
 echo "# runs=$*"
 names=(I sigma_vy sigma_pair_vy kurtosis_vy kurtosis_pair_vy sigma_eps_s sigma_w sigma_eps_v
@@ -33,7 +39,7 @@ names=(I sigma_vy sigma_pair_vy kurtosis_vy kurtosis_pair_vy sigma_eps_s sigma_w
   sigma_vy_error sigma_pair_vy_error kurtosis_vy_error kurtosis_pair_vy_error sigma_eps_s_error
   sigma_w_error sigma_eps_v_error W0_eps_s_error W0_eps_s_90_error W0_w_error W0_eps_v_error W0_vy_error
   ell_error mu_error phi_error W0_eps_s_ddof1 W0_eps_s_partial W0_eps_s_tiled
-  blocks block_frames tau_mu_frames tau_phi_frames)
+  blocks block_frames tau_mu_frames tau_phi_frames cells_at_W_max cells_at_W_max_tiled)
 (IFS=$'\t'; echo "${names[*]}")
 # Each cell is taken in an assignment, so that a missing key or column stops the script (set -e
 # does not see a failure inside printf's arguments).
@@ -70,5 +76,7 @@ for I in "$@"; do
   row+=("$(cell "$h" blocks quantity friction_coefficient)")
   row+=("$(cell "$h" block_length quantity friction_coefficient)")
   for q in friction_coefficient solid_fraction; do row+=("$(cell "$h" autocorrelation_time quantity $q)"); done
+  # The cells a frame of eps_s has at the largest width (the curve's normalisation), both layouts.
+  for t in "$r" "$d/rev_tiled.tsv"; do row+=("$(per_frame_cells_at_largest "$t")"); done
   (IFS=$'\t'; echo "${row[*]}")
 done
