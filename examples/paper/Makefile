@@ -9,8 +9,8 @@
 #                             # out/PROFILE-lammps through the same pipelines and figures
 #   make agreement            # LAMMPS's flows against kin-shear's at I = 0.1, 0.01 (10 min at
 #                             # the quick size on 2 cores: out/quick-agreement.tsv)
-#   make timestep             # kin-shear at half its steps per contact against its default
-#                             # (AGREE=1 0.1 0.01: out/quick-timestep.tsv)
+#   make timestep             # kin-shear at 25 steps per contact time against 50 (or 50
+#                             # against 25): AGREE=1 0.1 0.01 gives out/quick-timestep.tsv
 #
 # Every recipe is a pipeline a user can copy and run on their own data. One target per
 # inertial number and analysis: `make -j2` runs them side by side, an interrupted run resumes,
@@ -164,13 +164,14 @@ out/$(PROFILE)-agreement.tsv: agreement.sh
 	TOOLS=$(TOOLS) ./agreement.sh out/$(PROFILE) out/$(PROFILE)-lammps $(AGREE) > $@.part
 	mv $@.part $@
 
-# Does kin-shear's time step matter? The same flows at STEPS_PER_CONTACT=25 (half the default
-# steps) against the default's, as make agreement compares LAMMPS's.
+# Does kin-shear's time step matter? The same flows at the other of 25 and 50 steps per contact
+# time against the profile's STEPS_PER_CONTACT, as make agreement compares LAMMPS's.
+OTHER_STEPS = $(if $(filter 25,$(STEPS_PER_CONTACT)),50,25)
 timestep: out/$(PROFILE)-timestep.tsv
 out/$(PROFILE)-timestep.tsv: agreement.sh
 	$(MAKE) SIM=kin $(call agreed,out/$(PROFILE))
-	$(MAKE) SIM=kin STEPS_PER_CONTACT=25 OUT=out/$(PROFILE)-dt25 $(call agreed,out/$(PROFILE)-dt25)
-	TOOLS=$(TOOLS) ./agreement.sh out/$(PROFILE) out/$(PROFILE)-dt25 $(AGREE) > $@.part
+	$(MAKE) SIM=kin STEPS_PER_CONTACT=$(OTHER_STEPS) OUT=out/$(PROFILE)-steps$(OTHER_STEPS) $(call agreed,out/$(PROFILE)-steps$(OTHER_STEPS))
+	TOOLS=$(TOOLS) ./agreement.sh out/$(PROFILE) out/$(PROFILE)-steps$(OTHER_STEPS) $(AGREE) > $@.part
 	mv $@.part $@
 
 clean:
