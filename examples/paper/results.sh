@@ -77,7 +77,9 @@ echo "--shard-by block\`), and a quantity's standard error is the standard devia
 echo "over sqrt($blocks) (\`kin-blocks\`). That holds when the blocks are longer than the time over which the"
 echo "flow remembers its state: the integrated autocorrelation times of the frames' friction and solid"
 echo "fraction (in frames; Sokal's window) are below. Where a block is not several times longer, the error is"
-echo "too small, and the agreement claims above are too strict."
+echo "too small, and the agreement claims above are too strict. A run only a few autocorrelation times long"
+echo "also underestimates its own tau: at I = 0.1, 3000 grains, 60 frames gave tau(phi) = 1.2 frames, 600"
+echo "frames 13.6 (examples/paper/measured)."
 echo
 echo "| I | mu | phi | tau(mu) / frames | tau(phi) / frames | block / frames |"
 echo "|---|---|---|---|---|---|"
