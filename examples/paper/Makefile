@@ -150,7 +150,8 @@ $(OUT)/summary.tsv: $(analyses) summarize.sh $(TOOLS)/kin-blocks
 $(OUT)/results.md: $(OUT)/summary.tsv results.sh $(TOOLS)/kin-fit
 	TOOLS=$(TOOLS) SIMULATOR=$(if $(filter lammps,$(SIM)),"LAMMPS (lammps/shear.lmp on $(RANKS) ranks)",kin-shear) ./results.sh $(OUT) $(PROFILE) > $@
 
-$(OUT)/fig%.png: fig%.gp $(OUT)/summary.tsv common.gp
+# The figures draw the laws kin-fit fitted (results.tsv) through the points and their errors.
+$(OUT)/fig%.png: fig%.gp $(OUT)/summary.tsv $(OUT)/results.md common.gp
 	gnuplot -e "out='$@'; dir='$(OUT)'; inertia='$(INERTIA)'" $<
 
 # Do LAMMPS's flows (SIM=lammps) agree with kin-shear's? mu, phi, sigma(v_y) and sigma(eps_s)

@@ -17,13 +17,16 @@ set xlabel "I"
 set ylabel "sigma (d/t_i)"
 set title "standard deviations, eq. (3)"
 s = dir."/summary.tsv"
-a = 0.5; n = 0.6
+a = law("sigma_vy", "prefactor"); n = law("sigma_vy", "exponent")
+ap = law("sigma_pair_vy", "prefactor"); np = law("sigma_pair_vy", "exponent")
 f(x) = a * x**n
-if (n_runs >= 3) { fit log(f(x)) s using 1:(log($2)) via a, n }
-plot s using 1:2 with points pt 7 title "grain v_y", s using 1:3 with points pt 5 title "pair v_y", \
-     f(x) lc "black" title sprintf("%.2f I^{%.2f}", a, n)
+g(x) = ap * x**np
+e1 = col("sigma_vy_error"); e2 = col("sigma_pair_vy_error")
+plot s using 1:2:(column(e1)) with yerrorbars pt 7 title "grain v_y", s using 1:3:(column(e2)) with yerrorbars pt 5 title "pair v_y", \
+     f(x) lc "black" title sprintf("%.2f I^{%.2f}", a, n), g(x) lc "black" dt 2 title sprintf("%.2f I^{%.2f}", ap, np)
 unset logscale y
 set ylabel "kurtosis"
 set title "kurtosis (normal: 3, exponential: 6)"
-plot s using 1:4 with linespoints pt 7 title "grain v_y", s using 1:5 with linespoints pt 5 title "pair v_y", 3 lc "gray" notitle
+k1 = col("kurtosis_vy_error"); k2 = col("kurtosis_pair_vy_error")
+plot s using 1:4:(column(k1)) with yerrorlines pt 7 title "grain v_y", s using 1:5:(column(k2)) with yerrorlines pt 5 title "pair v_y", 3 lc "gray" notitle
 unset multiplot

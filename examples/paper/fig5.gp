@@ -11,9 +11,9 @@ plot s using 1:9 with linespoints pt 7 title "eps_s", s using 1:10 with linespoi
 set logscale xy
 set ylabel "sigma (1/t_i)"
 set title "standard deviations, eq. (6)"
-b = 1.0; m = 0.7
+b = law("sigma_eps_s", "prefactor"); m = law("sigma_eps_s", "exponent")
 f(x) = b * x**m
-if (n_runs >= 3) { fit log(f(x)) s using 1:(log($6)) via b, m }
-plot s using 1:6 with points pt 7 title "eps_s", s using 1:7 with points pt 5 title "w", \
-     s using 1:8 with points pt 9 title "eps_v", f(x) lc "black" title sprintf("%.2f I^{%.2f}", b, m)
+e1 = col("sigma_eps_s_error"); e2 = col("sigma_w_error"); e3 = col("sigma_eps_v_error")
+plot s using 1:6:(column(e1)) with yerrorbars pt 7 title "eps_s", s using 1:7:(column(e2)) with yerrorbars pt 5 title "w", \
+     s using 1:8:(column(e3)) with yerrorbars pt 9 title "eps_v", f(x) lc "black" title sprintf("eps_s: %.2f I^{%.2f}", b, m)
 unset multiplot

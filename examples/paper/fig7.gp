@@ -12,10 +12,10 @@ set xlabel "I"
 set ylabel "W_0 / d"
 set title "REV size, eq. (7)"
 s = dir."/summary.tsv"
-z = 4.5; r = -0.25
+z = law("W0_eps_s", "prefactor"); r = law("W0_eps_s", "exponent")
 f(x) = z * x**r
-if (n_runs >= 3) { fit log(f(x)) s using 1:(log($12)) via z, r }
-plot s using 1:12 with points pt 7 title "eps_s", s using 1:14 with points pt 5 title "w", \
-     s using 1:15 with points pt 9 title "eps_v", s using 1:16 with points pt 11 title "v_y", \
-     f(x) lc "black" title sprintf("%.2f I^{%.2f}", z, r)
+e1 = col("W0_eps_s_error"); e2 = col("W0_w_error"); e3 = col("W0_eps_v_error"); e4 = col("W0_vy_error")
+plot s using 1:12:(column(e1)) with yerrorbars pt 7 title "eps_s", s using 1:14:(column(e2)) with yerrorbars pt 5 title "w", \
+     s using 1:15:(column(e3)) with yerrorbars pt 9 title "eps_v", s using 1:16:(column(e4)) with yerrorbars pt 11 title "v_y", \
+     f(x) lc "black" title sprintf("eps_s: %.2f I^{%.2f}", z, r)
 unset multiplot

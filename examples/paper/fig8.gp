@@ -6,10 +6,10 @@ set logscale xy
 set xlabel "I"
 set ylabel "W_0 / d"
 s = dir."/summary.tsv"
-z1 = 4.5; r1 = -0.25; z2 = 4; r2 = -0.25
+z1 = law("W0_eps_s", "prefactor"); r1 = law("W0_eps_s", "exponent")
+z2 = law("W0_eps_s_90", "prefactor"); r2 = law("W0_eps_s_90", "exponent")
 f1(x) = z1 * x**r1
 f2(x) = z2 * x**r2
-if (n_runs >= 3) { fit log(f1(x)) s using 1:(log($12)) via z1, r1 }
-if (n_runs >= 3) { fit log(f2(x)) s using 1:(log($13)) via z2, r2 }
-plot s using 1:12 with points pt 7 title "95%", s using 1:13 with points pt 5 title "90%", \
+e1 = col("W0_eps_s_error"); e2 = col("W0_eps_s_90_error")
+plot s using 1:12:(column(e1)) with yerrorbars pt 7 title "95%", s using 1:13:(column(e2)) with yerrorbars pt 5 title "90%", \
      f1(x) title sprintf("%.2f I^{%.2f}", z1, r1), f2(x) title sprintf("%.2f I^{%.2f}", z2, r2)

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -69,10 +68,7 @@ PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y) 
   if (gsl_fit_linear(p.lx.data(), 1, p.ly.data(), 1, p.lx.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq) != 0) {
     throw Error("power-law fit failed (all x equal?)");
   }
-  PowerLawFit fit = from_line(p, c0, c1, cov00, cov11);
-  fit.chi_squared = std::numeric_limits<double>::quiet_NaN();
-  fit.error_scale = std::numeric_limits<double>::quiet_NaN();
-  return fit;
+  return from_line(p, c0, c1, cov00, cov11);
 }
 
 PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y, std::span<const double> y_error) {

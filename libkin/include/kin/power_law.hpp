@@ -2,12 +2,14 @@
 // Power laws y = a x^n by least squares on log y against log x (GSL), with the standard
 // errors of a and n, and R^2 in log space.
 //   Unweighted: the errors from the residuals (each point's scatter taken as the residuals').
-//   Weighted by the points' errors e_k: in log space a point's error is e_k / y_k, its weight
+//   Weighted by the points' errors e_k: in log space a point's error is e_k / y_k (to first
+//   order in e_k / y_k), its weight
 //   w_k = (y_k / e_k)^2; the errors of a and n come from the weights (the covariance
 //   (X^T W X)^-1), times S = sqrt(chi^2 / (N - 2)) when S > 1 (the Particle Data Group's scale
 //   factor: the points scatter more than their errors say, so the law does not hold within them
 //   and the weights alone would understate the errors).
 #include <cstddef>
+#include <limits>
 #include <span>
 
 namespace kin {
@@ -19,9 +21,10 @@ struct PowerLawFit {
   double exponent_error = 0.0;   // standard error of n
   double r_squared = 0.0;        // of the log-log fit
   std::size_t points = 0;
-  // Weighted fits only (NaN unweighted): sum of w_k residual_k^2 and the factor S applied.
-  double chi_squared = 0.0;
-  double error_scale = 1.0;
+  // Weighted fits only (NaN unweighted): sum of w_k residual_k^2 and the factor S applied (1
+  // when chi^2 / (N - 2) <= 1).
+  double chi_squared = std::numeric_limits<double>::quiet_NaN();
+  double error_scale = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Throws kin::Error with fewer than 3 points or a non-positive x or y.
