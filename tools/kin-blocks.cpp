@@ -1,6 +1,5 @@
 // kin-blocks: statistical errors by block averages, from tables of blocks of consecutive frames
 // or from a per-frame series.
-#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -74,15 +73,8 @@ int main(int argc, char** argv) {
                            std::to_string(blocks) + " blocks");
         }
         Row row{name, kin::block_estimate(kin::block_means(series, static_cast<std::size_t>(blocks)))};
-        // The whole series' mean (the blocks' mean differs from it when they are of unequal length).
-        double sum = 0.0;
-        std::size_t n = 0;
-        for (const double v : series) {
-          if (std::isnan(v)) continue;
-          sum += v;
-          ++n;
-        }
-        row.estimate.mean = n > 0 ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+        // The whole series' mean, one block of it (the blocks' mean differs when they are unequal).
+        row.estimate.mean = kin::block_means(series, 1)[0];
         row.block_length = static_cast<double>(series.size()) / blocks;
         row.autocorrelation_time = kin::autocorrelation_time(series);
         rows.push_back(row);
