@@ -9,21 +9,12 @@ set -euo pipefail
 [ $# -ge 3 ] || { echo "usage: agreement.sh A_OUT B_OUT I..." >&2; exit 2; }
 a_out=$1 b_out=$2
 shift 2
-tools=${TOOLS:+$TOOLS/}
-# cell TABLE COLUMN NAME VALUE : COLUMN of the row whose NAME is VALUE.
-cell() {
-  grep -v '^#' "$1" | awk -F'\t' -v c="$2" -v n="$3" -v v="$4" '
-    NR == 1 { for (k = 1; k <= NF; k++) col[$k] = k; if (!(c in col) || !(n in col)) exit 1; next }
-    $col[n] == v { print $col[c]; found = 1; exit } END { exit !found }' || { echo "agreement.sh: $1: no $2 for $4" >&2; exit 1; }
-}
+source "$(dirname "$0")/tables.sh"
 # value DIR QUANTITY : "value error" of a run.
 value() {
   case $2 in
     friction_coefficient | solid_fraction) echo "$(cell "$1/rheology.tsv" mean quantity "$2") $(cell "$1/rheology.tsv" error quantity "$2")" ;;
-    *)
-      local blocks
-      blocks=$("${tools}kin-blocks" -q -k "$2.std" "$1"/blocks/pdf.*.tsv)
-      echo "$(sed -n "s/^# $2.std=//p" "$1/pdf.tsv") $(cell <(echo "$blocks") error quantity "$2.std")" ;;
+    *) echo "$(meta "$1/pdf.tsv" "$2.std") $(block_error "$1" pdf "$2.std")" ;;
   esac
 }
 echo "# tool=agreement.sh"

@@ -6,25 +6,8 @@
 set -euo pipefail
 out=$1
 shift
-tools=${TOOLS:+$TOOLS/}
-# meta TABLE KEY: a kin table's '# KEY=value'; cell TABLE COLUMN [NAME VALUE]...: COLUMN of the
-# first row (whose column NAME is VALUE, for each pair); both fail when there is none.
-meta() { sed -n "s/^# $2=//p" "$1" | head -1 | grep . || { echo "summarize.sh: $1: no '# $2='" >&2; exit 1; }; }
-cell() {
-  local table=$1 column=$2
-  shift 2
-  grep -v '^#' "$table" | awk -F'\t' -v c="$column" -v want="$*" '
-    NR == 1 { for (k = 1; k <= NF; k++) col[$k] = k; if (!(c in col)) exit 1; n = split(want, m, " "); next }
-    { ok = 1; for (q = 1; q < n; q += 2) if (!(m[q] in col) || $col[m[q]] != m[q + 1]) ok = 0
-      if (ok) { print $col[c]; found = 1; exit } }
-    END { exit !found }' || { echo "summarize.sh: $table: no column '$column'${*:+ in a row with $*}" >&2; exit 1; }
-}
-# error FAMILY KEY: the standard error of KEY from the run's block tables blocks/FAMILY.K.tsv.
-error() {
-  local blocks
-  blocks=$("${tools}kin-blocks" -q -k "$2" "$d"/blocks/"$1".*.tsv)
-  cell <(echo "$blocks") error quantity "$2"
-}
+source "$(dirname "$0")/tables.sh"
+error() { block_error "$d" "$1" "$2"; }  # error FAMILY KEY: of the run in $d
 # per_frame_cells_at_largest TABLE: eps_s's cells per frame at the largest width of a kin-rev table.
 per_frame_cells_at_largest() {
   grep -v '^#' "$1" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
