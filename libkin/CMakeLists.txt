@@ -4,6 +4,7 @@ add_library(kin
   src/block_average.cpp
   src/box.cpp
   src/correlation.cpp
+  src/correlation_columns.cpp
   src/frame.cpp
   src/table.cpp
   src/grains.cpp

@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "correlation_columns.hpp"
 #include "kin/error.hpp"
 #include "kin/memory.hpp"
 #include "kin/moments.hpp"
@@ -213,11 +214,27 @@ void CorrelationAlongY::add(const Box& box, int dim, std::span<const double> x, 
     if (reach > 0.5 * faces[a])
       throw Error("the box is too small for a coarse-graining width of " + format_number(width_));
   }
-  const Grid grid(box, dim, reach, s, r, v);
   const std::size_t k_count = deltas_.size();
   require_memory(static_cast<double>(m) * static_cast<double>(k_count) * sizeof(double),
                  "the correlation of " + std::to_string(m) + " grains at " + std::to_string(k_count) + " separations");
   std::vector<double> contribution(m * k_count, 0.0);
+  if (!detail::correlation_by_columns(box, dim, r, v, deltas_, width_, reach, contribution)) {
+    add_by_separation(box, dim, r, s, v, reach, contribution);
+  }
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t k = 0; k < k_count; ++k) numerator_[k] += contribution[i * k_count + k];
+    denominator_ += v[i] * v[i];
+  }
+  ++frames_;
+  grains_ += static_cast<std::int64_t>(m);
+}
+
+// Each separation's grains gathered on their own, from cells about its point: any box.
+void CorrelationAlongY::add_by_separation(const Box& box, int dim, const std::vector<Vec3>& r,
+                                          const std::vector<Vec3>& s, const std::vector<double>& v, double reach,
+                                          std::vector<double>& contribution) const {
+  const std::size_t m = v.size(), k_count = deltas_.size();
+  const Grid grid(box, dim, reach, s, r, v);
   const double inv_l2 = 1.0 / (width_ * width_), reach2 = reach * reach;
 #pragma omp parallel
   {
@@ -235,12 +252,6 @@ void CorrelationAlongY::add(const Box& box, int dim, std::span<const double> x, 
       }
     }
   }
-  for (std::size_t i = 0; i < m; ++i) {
-    for (std::size_t k = 0; k < k_count; ++k) numerator_[k] += contribution[i * k_count + k];
-    denominator_ += v[i] * v[i];
-  }
-  ++frames_;
-  grains_ += static_cast<std::int64_t>(m);
 }
 
 CorrelationAlongY CorrelationAlongY::from_sums(std::vector<double> deltas, double coarse_width,

@@ -210,6 +210,119 @@ TEST(Correlation, GaussianFieldIn3DGivesTheKnownLengthsAlongEveryAxisAndInAnyTil
   }
 }
 
+// C(D) summed the slow way: every grain's field at every separation over every image of
+// every grain within reach (images up to one box away along a and c, two along b).
+std::vector<double> brute_force_correlation(const Box& box, int dim, const Sample3& f, const std::vector<double>& d,
+                                            double l) {
+  const double reach2 = 9.0 * l * l;
+  double mean = 0.0;
+  for (const double v : f.v) mean += v;
+  mean /= static_cast<double>(f.v.size());
+  std::vector<Vec3> r;
+  for (std::size_t i = 0; i < f.x.size(); ++i) {
+    Vec3 p{f.x[i], f.y[i], dim == 3 ? f.z[i] : 0.0};
+    box.wrap(p);
+    r.push_back(p);
+  }
+  std::vector<double> numerator(d.size(), 0.0);
+  double denominator = 0.0;
+  const int c_images = dim == 3 ? 1 : 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const double vi = f.v[i] - mean;
+    denominator += vi * vi;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      const Vec3 p{r[i][0], r[i][1] + d[k], r[i][2]};
+      double sw = 0.0, swv = 0.0;
+      for (std::size_t j = 0; j < r.size(); ++j) {
+        for (int na = -1; na <= 1; ++na) {
+          for (int nb = -2; nb <= 2; ++nb) {
+            for (int nc = -c_images; nc <= c_images; ++nc) {
+              const Vec3 shift = box.image_shift(na, nb, nc);
+              const double dx = r[j][0] + shift[0] - p[0], dy = r[j][1] + shift[1] - p[1];
+              const double dz = dim == 3 ? r[j][2] + shift[2] - p[2] : 0.0;
+              const double d2 = dx * dx + dy * dy + dz * dz;
+              if (d2 < reach2) {
+                const double w = std::exp(-d2 / (l * l));
+                sw += w;
+                swv += w * (f.v[j] - mean);
+              }
+            }
+          }
+        }
+      }
+      if (sw > 0.0) numerator[k] += vi * swv / sw;
+    }
+  }
+  for (double& c : numerator) c /= denominator;
+  return numerator;
+}
+
+Sample3 random_grains(const Box& box, int dim, int count, std::uint64_t seed) {
+  Sample3 f;
+  f.box = box;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int k = 0; k < count; ++k) {
+    const Vec3 p = box.from_fractional({u(rng), u(rng), dim == 3 ? u(rng) : 0.0});
+    f.x.push_back(p[0]);
+    f.y.push_back(p[1]);
+    f.z.push_back(p[2]);
+    f.v.push_back(g(rng) + 0.3 * std::sin(p[1]));  // some structure along y
+  }
+  return f;
+}
+
+// Both ways of gathering (all separations of a grain at once from columns along y, for
+// ascending separations in a box tilted at most in xy and xz; each separation on its own
+// otherwise, here separations given in descending order and a tilt yz) give the sums of every
+// image within reach, to rounding: in 2D and 3D, through Lees-Edwards images, with separations
+// past the box height, in equal steps and not. (The width is not a divisor of the steps: a
+// grain's own image at D = reach would be a tie that rounding breaks either way.)
+TEST(Correlation, EveryWayOfGatheringGivesTheSumOverEveryImageWithinReach) {
+  struct Case {
+    const char* name;
+    int dim;
+    Vec3 lengths;
+    double xy, xz, yz;
+    int grains;
+  };
+  const Case cases[] = {
+      {"2D sheared", 2, {16.0, 11.0, 1.0}, 3.7, 0.0, 0.0, 200},
+      {"3D xy and xz", 3, {8.5, 7.5, 8.0}, -2.1, 1.3, 0.0, 250},
+      {"3D yz", 3, {8.0, 8.0, 8.0}, 1.0, 0.0, 0.7, 250},
+  };
+  constexpr double kWidth = 0.9;
+  const std::vector<double> equal = deltas(9.0, 0.5);
+  std::vector<double> unequal;
+  for (double x = 0.0; x <= 9.0; x += 0.2 + 0.1 * x) unequal.push_back(x);
+  for (const Case& c : cases) {
+    Box box;
+    box.lengths = c.lengths;
+    box.xy = c.xy, box.xz = c.xz, box.yz = c.yz;
+    box.set_shear(0.1);
+    const Sample3 f = random_grains(box, c.dim, c.grains, 5);
+    const std::vector<double>* lists[] = {&equal, &unequal};
+    for (const std::vector<double>* list : lists) {
+      const std::vector<double> descending(list->rbegin(), list->rend());
+      const auto ascending_expected = brute_force_correlation(box, c.dim, f, *list, kWidth);
+      for (const std::vector<double>* order : {list, &descending}) {
+        const std::vector<double>& d = *order;
+        CorrelationAlongY corr(d, kWidth);
+        corr.add(box, c.dim, f.x, f.y, c.dim == 3 ? std::span<const double>(f.z) : std::span<const double>(), f.v);
+        const std::vector<double> expected =
+            order == list ? ascending_expected
+                          : std::vector<double>(ascending_expected.rbegin(), ascending_expected.rend());
+        const auto got = corr.correlation();
+        for (std::size_t k = 0; k < d.size(); ++k) {
+          EXPECT_NEAR(got[k], expected[k], 1e-12 * std::max(1.0, std::abs(expected[k])))
+              << c.name << ", D = " << d[k] << (d.front() > d.back() ? " (descending)" : "");
+        }
+      }
+    }
+  }
+}
+
 TEST(Correlation, WhiteNoiseIsUncorrelatedBeyondAFewWidths) {
   Sample f;
   f.box.lengths = {60.0, 60.0, 1.0};

@@ -8,6 +8,11 @@
 // over the periodic and Lees-Edwards images of the grains (in 3D, p = (x_i, y_i + D, z_i) and
 // |r| the 3D distance); the correlation length is the integral of C from 0 to the largest D
 // (trapezoids). Values are taken about their frame mean; grains with a NaN value take no part.
+// Grains count within reach 3l (weights down to exp(-9)), strictly: at D = 3l a grain's own
+// image is left out. All separations of a grain are gathered at once from columns along y
+// (correlation_columns.hpp) in a box tilted at most in xy and xz; otherwise each on its own.
+// (kin-corr, 10^4 grains x 20 frames, 41 separations, the other core busy: 2D 2.73 s -> 2.24 s,
+// 3D 21.1 s -> 10.3 s.)
 //
 // The map: the same coarse-grained field on a grid over the box (in the box's own coordinates,
 // so that it is periodic across Lees-Edwards images too; 3D frames: a 3D grid), and its
@@ -50,6 +55,8 @@ class CorrelationAlongY {
   void reset();
 
  private:
+  void add_by_separation(const Box& box, int dim, const std::vector<Vec3>& r, const std::vector<Vec3>& s,
+                         const std::vector<double>& v, double reach, std::vector<double>& contribution) const;
   std::vector<double> deltas_;
   double width_;
   std::vector<double> numerator_;
