@@ -159,8 +159,8 @@ bool correlation_by_columns(const Box& box, int dim, const std::vector<Vec3>& r,
             const double oz = dim == 3 ? c * columns.lz - p[2] : 0.0;
             const std::size_t column = static_cast<std::size_t>(jw) * nu + ju;
             const double* gy = columns.y.data();
-            const double* begin = std::lower_bound(gy + columns.start[column], gy + columns.start[column + 1],
-                                                   line_low - b * ly);
+            const double* begin =
+                std::lower_bound(gy + columns.start[column], gy + columns.start[column + 1], line_low - b * ly);
             const double* end = std::upper_bound(begin, gy + columns.start[column + 1], line_high - b * ly);
             const std::size_t e0 = static_cast<std::size_t>(begin - gy), e1 = static_cast<std::size_t>(end - gy);
             if (s.dxz2.size() < kept + (e1 - e0)) {
