@@ -93,6 +93,13 @@ int main(int argc, char** argv) {
   physics.push_back(app.add_option("--friction", prm.law.friction, "Coulomb friction coefficient")
                         ->capture_default_str()
                         ->check(in_range(0.0, 100.0)));
+  std::string friction_cap = "compressive";
+  physics.push_back(app.add_option("--friction-cap", friction_cap,
+                                   "The Coulomb limit's normal force: compressive (mu max(F_n, 0): no friction "
+                                   "while the damped normal force pulls, at the end of a contact) or magnitude "
+                                   "(mu |F_n|, as LAMMPS's pair granular)")
+                        ->capture_default_str()
+                        ->check(CLI::IsMember({"compressive", "magnitude"})));
   physics.push_back(app.add_option("--restitution", prm.law.restitution, "Normal restitution coefficient")
                         ->capture_default_str()
                         ->check(above_up_to(0.0, 1.0)));
@@ -154,6 +161,8 @@ int main(int argc, char** argv) {
     } else {
       out.start();
       if (app.count("--steps-per-contact") > 0) prm.time_step_fraction = 1.0 / steps_per_contact;
+      prm.law.friction_cap =
+          friction_cap == "magnitude" ? kin::sim::FrictionCap::magnitude : kin::sim::FrictionCap::compressive;
       run = std::make_unique<kin::sim::PlaneShearRun>(prm);
     }
     const auto& p = run->parameters();

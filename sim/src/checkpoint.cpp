@@ -1,5 +1,5 @@
 // Checkpoints: the exact state of a run (doubles bit for bit), so that a restart continues as
-// if the run had not stopped. Layout (version 2), every number a little-endian 64-bit word:
+// if the run had not stopped. Layout (version 3: 2 and the friction cap), every number a little-endian 64-bit word:
 //   "KINCKPT\n", version, payload length, payload, CRC-32 of everything before it.
 // The payload holds the run's parameters and counter, the simulation's state field by field
 // (codec.hpp), and the caller's extra bytes. A checkpoint of another version, a cut one, or
@@ -21,7 +21,7 @@ namespace kin::sim {
 namespace {
 
 constexpr std::string_view kMagic("KINCKPT\n", 8);
-constexpr std::uint64_t kVersion = 2;
+constexpr std::uint64_t kVersion = 3;
 // Beyond this a checkpoint is not one kin-shear wrote (10^8 grains take about 20 GB).
 constexpr std::uint64_t kMaxPayload = std::uint64_t{1} << 36;
 
@@ -58,6 +58,7 @@ Box decode_box(Decoder& d) {
 
 void encode(Encoder& e, const ContactLaw& law) {
   for (const double v : {law.normal_stiffness, law.tangential_ratio, law.friction, law.restitution}) e.f64(v);
+  e.boolean(law.friction_cap == FrictionCap::magnitude);
 }
 
 ContactLaw decode_law(Decoder& d) {
@@ -66,6 +67,7 @@ ContactLaw decode_law(Decoder& d) {
   law.tangential_ratio = d.f64();
   law.friction = d.f64();
   law.restitution = d.f64();
+  law.friction_cap = d.boolean() ? FrictionCap::magnitude : FrictionCap::compressive;
   return law;
 }
 

@@ -463,6 +463,7 @@ void Simulation::index_force_parts() {
 KIN_HOT_LOOP void Simulation::compute_forces() {
   const ContactLaw& law = options_.law;
   const double kn = law.normal_stiffness, kt = law.tangential_stiffness(), mu = law.friction;
+  const bool cap_magnitude = law.friction_cap == FrictionCap::magnitude;
   const Box box = box_;  // a copy the pair loop captures: its images stay in registers
   const double image_vx = box.shear_velocity();
   const double dt = dt_, half_dt = 0.5 * dt;
@@ -515,7 +516,7 @@ KIN_HOT_LOOP void Simulation::compute_forces() {
     const double vt = dvx * tx + dvy * ty - (a.spin + b.spin);
     c.tangential += vt * dt;
     double ft = -kt * c.tangential;
-    const double limit = mu * std::max(fn, 0.0);
+    const double limit = mu * (cap_magnitude ? std::abs(fn) : std::max(fn, 0.0));
     const bool sliding = std::abs(ft) > limit;  // the spring stretches no further than Coulomb allows
     ft = sliding ? std::copysign(limit, ft) : ft;
     c.tangential = sliding ? -ft / kt : c.tangential;

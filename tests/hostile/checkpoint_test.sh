@@ -54,7 +54,7 @@ expect_status 1 "$TOOLS/kin-shear" -q --restart --checkpoint run.ckpt -o cut.xyz
 expect_stderr "kin-shear: error: run.ckpt: checkpoint is truncated or has bytes past its end"
 /usr/bin/python3 -c "import sys; d = bytearray(open('good.ckpt', 'rb').read()); d[8] = 7; open('run.ckpt', 'wb').write(d)"
 expect_status 1 "$TOOLS/kin-shear" -q --restart --checkpoint run.ckpt -o other.xyz
-expect_stderr_has "a checkpoint of version 7, and this kin-shear reads version 2"
+expect_stderr_has "a checkpoint of version 7, and this kin-shear reads version 3"
 
 # The intact pair: the same bytes as the uninterrupted run.
 cp good.ckpt run.ckpt

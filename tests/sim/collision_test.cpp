@@ -13,8 +13,9 @@ struct Outcome {
   double vn_before, vn_after;     // relative normal velocity of the contact (j w.r.t. i)
   double vt_before, vt_after;     // relative tangential velocity of the contact points
   double jn, jn_compressive, jt;  // impulses on j along n (all, and the compressive part) and t
+  double jn_magnitude;            // the integral of |F_n|
   double ke_before, ke_after;
-  double max_coulomb_excess;  // max over steps of |F_t| - mu max(F_n, 0)
+  double max_coulomb_excess;  // max over steps of |F_t| - mu max(F_n, 0) (or mu |F_n|, by the cap)
 };
 
 // Grain 0 at rest, grain 1 coming at it along -x, spinning so that its contact point slides
@@ -67,9 +68,11 @@ Outcome collide(const ContactLaw& law, double r0, double r1, double vn, double v
       touched = true;
       const double nx = sx / d, ny = sy / d;
       const double fn = fx * nx + fy * ny, ft = -fx * ny + fy * nx;
-      out.max_coulomb_excess = std::max(out.max_coulomb_excess, std::abs(ft) - law.friction * std::max(fn, 0.0));
+      const double cap = law.friction_cap == FrictionCap::magnitude ? std::abs(fn) : std::max(fn, 0.0);
+      out.max_coulomb_excess = std::max(out.max_coulomb_excess, std::abs(ft) - law.friction * cap);
       out.jn += fn * sim.time_step();
       out.jn_compressive += std::max(fn, 0.0) * sim.time_step();
+      out.jn_magnitude += std::abs(fn) * sim.time_step();
       out.jt += ft * sim.time_step();
     } else if (touched && d > reach + 0.01) {
       break;
@@ -107,6 +110,25 @@ TEST(Collision, HalfTheStepsPerContactStillGiveTheRestitutionTo5e3) {
           << "e=" << e << " radii " << radii.first << "," << radii.second;
     }
   }
+}
+
+// With the cap on |F_n| (LAMMPS's), friction also acts while the damped normal force pulls at
+// the end of the contact: in gross sliding the tangential impulse is mu times the integral of
+// |F_n|, more than mu times the compressive impulse by mu times the pull's impulse.
+TEST(Collision, ObliqueSlidingWithTheMagnitudeCapTakesMuTimesTheNormalForcesMagnitude) {
+  ContactLaw law;
+  law.restitution = 0.5;
+  law.friction = 0.5;
+  law.friction_cap = FrictionCap::magnitude;
+  const Outcome o = collide(law, 0.5, 0.5, 1.0, 6.0);
+  EXPECT_LE(o.max_coulomb_excess, 1e-9);
+  EXPECT_NEAR(-o.jt / o.jn_magnitude, law.friction, 1e-9);
+  // The pull is a visible part of a contact at e = 0.5 (measured: 3.3% of the compressive impulse, and the tangential
+  // one 3.3% larger).
+  EXPECT_GT(o.jn_magnitude / o.jn_compressive - 1.0, 0.01);
+  law.friction_cap = FrictionCap::compressive;
+  const Outcome c = collide(law, 0.5, 0.5, 1.0, 6.0);
+  EXPECT_GT(-o.jt, -c.jt * 1.01);
 }
 
 TEST(Collision, ElasticFrictionlessConservesKineticEnergy) {

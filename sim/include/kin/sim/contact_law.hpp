@@ -7,11 +7,20 @@
 
 namespace kin::sim {
 
+// What the Coulomb limit mu F_n takes as F_n. The damped normal force pulls (F_n < 0) at the
+// end of a contact, when the disks part faster than the spring pushes: `compressive` allows no
+// friction then (mu max(F_n, 0)), `magnitude` allows mu |F_n| (LAMMPS's pair granular). The
+// difference is measurable in collisional flows: at I = 0.1 (3000 grains, 30 strains) the
+// magnitude cap gives phi 0.7818 +- 0.0003 and mu 0.3816 +- 0.0010 against 0.7824 +- 0.0003
+// and 0.3784 +- 0.0010 (examples/paper/measured/README.md).
+enum class FrictionCap { compressive, magnitude };
+
 struct ContactLaw {
   double normal_stiffness = 1000.0;  // k_n (force per length; 1000 P in the paper)
   double tangential_ratio = 0.5;     // k_t / k_n
   double friction = 0.5;             // Coulomb coefficient
   double restitution = 0.5;          // normal coefficient of restitution
+  FrictionCap friction_cap = FrictionCap::compressive;
 
   double tangential_stiffness() const { return tangential_ratio * normal_stiffness; }
   // Damping ratio zeta of the normal oscillator that gives `restitution` exactly: a head-on
