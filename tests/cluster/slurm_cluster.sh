@@ -8,6 +8,7 @@ cluster_usable() {
 }
 
 cluster_stop() {
+  [ -n "${cluster:-}" ] || return 0  # (not started)
   local pidfile
   for pidfile in "$cluster/slurmd.pid" "$cluster/slurmctld.pid" "$cluster/munged.pid"; do
     [ -s "$pidfile" ] && kill "$(cat "$pidfile")" 2> /dev/null
@@ -31,7 +32,7 @@ cluster_start() {
     { cat "$cluster/munged.log" >&2; return 1; }
   local host cpus
   host=$(hostname -s)
-  cpus=$(nproc)
+  cpus=$(nproc --all)  # (not nproc: it answers OMP_NUM_THREADS when that is set, as the callers set it)
   # Ports above 1024 and away from Slurm's defaults, so that a real cluster on the machine is
   # not disturbed; no cgroups (linuxproc tracking, no task plugin), no accounting.
   local base=$((20000 + $$ % 20000))
@@ -60,6 +61,12 @@ SchedulerParameters=bf_interval=1,sched_interval=1
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 ReturnToService=2
+# An epilog, even one that does nothing, makes slurmd report the end of each job's epilog, and
+# that report starts the next pending job at once; without one, a freed CPU waits for the next
+# periodic scheduling pass (a second: six 0.1 s array tasks and an afterok job on two CPUs took
+# 3-4 s without, 1.5 s with; the cluster example on the quick profile's flows 18.0 s -> see
+# bench/README.md).
+Epilog=/bin/true
 MpiDefault=none
 SlurmctldTimeout=30
 SlurmdTimeout=30
