@@ -36,6 +36,14 @@ struct Columns {
     n[0] = static_cast<int>(across_a * kStencil / reach);
     n[1] = d == 3 ? static_cast<int>(lz * kStencil / reach) : 1;
     const std::size_t count = r.size();
+    // A few grains in a large box: no more columns than a few per grain (wider columns still
+    // hold every grain within reach in the stencil, only more beyond it).
+    const double most = 4.0 * static_cast<double>(count) + 64.0;
+    if (static_cast<double>(n[0]) * n[1] > most) {
+      const double shrink = std::sqrt(static_cast<double>(n[0]) * n[1] / most);
+      n[0] = std::max(2 * kStencil + 1, static_cast<int>(n[0] / (d == 3 ? shrink : shrink * shrink)));
+      if (d == 3) n[1] = std::max(2 * kStencil + 1, static_cast<int>(n[1] / shrink));
+    }
     std::vector<std::uint32_t> cell(count);
     std::vector<Vec3> moved(r);
     start.assign(static_cast<std::size_t>(n[0]) * n[1] + 1, 0);

@@ -277,7 +277,7 @@ Sample3 random_grains(const Box& box, int dim, int count, std::uint64_t seed) {
 // ascending separations in a box tilted at most in xy and xz; each separation on its own
 // otherwise, here separations given in descending order and a tilt yz) give the sums of every
 // image within reach, to rounding: in 2D and 3D, through Lees-Edwards images, with separations
-// past the box height, in equal steps and not. (The width is not a divisor of the steps: a
+// past the box height, in equal steps and not, in a sparse frame. (The width is not a divisor of the steps: a
 // grain's own image at D = reach would be a tie that rounding breaks either way.)
 TEST(Correlation, EveryWayOfGatheringGivesTheSumOverEveryImageWithinReach) {
   struct Case {
@@ -291,6 +291,7 @@ TEST(Correlation, EveryWayOfGatheringGivesTheSumOverEveryImageWithinReach) {
       {"2D sheared", 2, {16.0, 11.0, 1.0}, 3.7, 0.0, 0.0, 200},
       {"3D xy and xz", 3, {8.5, 7.5, 8.0}, -2.1, 1.3, 0.0, 250},
       {"3D yz", 3, {8.0, 8.0, 8.0}, 1.0, 0.0, 0.7, 250},
+      {"3D sparse (fewer columns than the width allows)", 3, {40.0, 30.0, 40.0}, 5.0, 0.0, 0.0, 40},
   };
   constexpr double kWidth = 0.9;
   const std::vector<double> equal = deltas(9.0, 0.5);
