@@ -10,9 +10,9 @@ namespace kin::sim {
 // What the Coulomb limit mu F_n takes as F_n. The damped normal force pulls (F_n < 0) at the
 // end of a contact, when the disks part faster than the spring pushes: `compressive` allows no
 // friction then (mu max(F_n, 0)), `magnitude` allows mu |F_n| (LAMMPS's pair granular). The
-// difference is measurable in collisional flows: at I = 0.1 (3000 grains, 30 strains) the
-// magnitude cap gives phi 0.7818 +- 0.0003 and mu 0.3816 +- 0.0010 against 0.7824 +- 0.0003
-// and 0.3784 +- 0.0010 (examples/paper/measured/README.md).
+// difference shows in collisional flows, a little: at I = 0.1 (3000 grains, 30 strains) the
+// magnitude cap gives mu 0.3816 +- 0.0010 and phi 0.7818 +- 0.0003 against 0.3784 +- 0.0010
+// and 0.7824 +- 0.0003 (2.3 and 1.5 errors apart; examples/paper/measured/README.md).
 enum class FrictionCap { compressive, magnitude };
 
 struct ContactLaw {
