@@ -38,10 +38,18 @@ std::span<const double> values_of(const Frame& frame, std::string_view column, s
 }
 
 // The checks both correlations make of their arguments; `what` names them in the message.
-void require_points(int dim, std::span<const double> x, std::span<const double> y, std::span<const double> z,
-                    std::span<const double> values, const char* what) {
+// Both sum over periodic and Lees-Edwards images: a box that is not periodic along an axis
+// (VTK files without a box get one around the points) is refused rather than wrapped.
+void require_points(const Box& box, int dim, std::span<const double> x, std::span<const double> y,
+                    std::span<const double> z, std::span<const double> values, const char* what) {
   const std::size_t n = x.size();
   if (dim != 2 && dim != 3) throw Error(std::string(what) + " are of 2D or 3D frames");
+  for (int a = 0; a < dim; ++a) {
+    if (!box.periodic[a]) {
+      throw Error(std::string(what) + " need a box periodic along every axis: this one is not along " +
+                  std::string(1, "xyz"[a]) + " (a file without a box gets one around the points)");
+    }
+  }
   if (y.size() != n || values.size() != n || (dim == 3 && z.size() != n)) {
     throw Error("position and value columns differ in length");
   }
@@ -192,7 +200,7 @@ void CorrelationAlongY::add(const Frame& frame, std::string_view column) {
 
 void CorrelationAlongY::add(const Box& box, int dim, std::span<const double> x, std::span<const double> y,
                             std::span<const double> z, std::span<const double> values) {
-  require_points(dim, x, y, z, values, "correlations");
+  require_points(box, dim, x, y, z, values, "correlations");
   const std::size_t n = x.size();
   const double mean = frame_mean(values);
   // Wrapped positions and their fractional coordinates; NaN grains take no part.
@@ -362,7 +370,7 @@ void CorrelationMap::add(const Frame& frame, std::string_view column) {
 
 void CorrelationMap::add(const Box& box, int dim, std::span<const double> x, std::span<const double> y,
                          std::span<const double> z, std::span<const double> values) {
-  require_points(dim, x, y, z, values, "correlation maps");
+  require_points(box, dim, x, y, z, values, "correlation maps");
   const std::size_t n = x.size();
   if (!plans_) {
     // Worked out before anything is allocated: a spacing far below the grains' is empty

@@ -8,6 +8,8 @@
 #include <numbers>
 #include <random>
 
+#include "kin/error.hpp"
+
 namespace kin {
 namespace {
 
@@ -322,6 +324,27 @@ TEST(Correlation, EveryWayOfGatheringGivesTheSumOverEveryImageWithinReach) {
       }
     }
   }
+}
+
+// A box that is not periodic along an axis has no images there to sum over: refused (before,
+// the cells were wrapped as if it were, and grains on opposite faces counted as neighbours).
+TEST(Correlation, ABoxNotPeriodicAlongAnAxisIsRefused) {
+  Box box;
+  box.lengths = {20.0, 20.0, 1.0};
+  box.periodic = {false, true, true};
+  const std::vector<double> x{0.5, 19.5, 10.0}, y{10.0, 10.0, 5.0}, v{1.0, -1.0, 0.5};
+  auto expect_refused = [](auto&& add) {
+    try {
+      add();
+      ADD_FAILURE() << "no error for a box not periodic along x";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("not along x"), std::string::npos) << e.what();
+    }
+  };
+  CorrelationAlongY corr(deltas(4.0, 1.0), 1.0);
+  expect_refused([&] { corr.add(box, 2, x, y, {}, v); });
+  CorrelationMap map(1.0, 1.0);
+  expect_refused([&] { map.add(box, 2, x, y, {}, v); });
 }
 
 TEST(Correlation, WhiteNoiseIsUncorrelatedBeyondAFewWidths) {
