@@ -7,8 +7,8 @@
 #   make PROFILE=tiny         # what make test runs
 #   make SIM=lammps RANKS=4   # the flows from LAMMPS (lammps/shear.lmp, mpirun -np 4 lmp), into
 #                             # out/PROFILE-lammps through the same pipelines and figures
-#   make agreement            # LAMMPS's flows against kin-shear's at I = 0.1, 0.01 (10 min at
-#                             # the quick size on 2 cores: out/quick-agreement.tsv)
+#   make agreement            # LAMMPS's flows against kin-shear's at I = 0.1, 0.01 over 30
+#                             # strains (35 min at the quick size on 2 cores: out/quick-agree30.tsv)
 #   make timestep             # kin-shear at 25 steps per contact time against 50 (or 50
 #                             # against 25): AGREE=1 0.1 0.01 gives out/quick-timestep.tsv
 #
@@ -39,6 +39,8 @@ endif
 JOBS    ?= 2
 # Steps per contact time in kin-shear (its time step; 50 is kin-shear's default).
 STEPS_PER_CONTACT ?= 50
+# More kin-shear options (make agreement gives it LAMMPS's Coulomb cap).
+KIN_SHEAR_OPTIONS ?=
 # Errors: each analysis again on BLOCKS blocks of consecutive frames (--shard K/BLOCKS
 # --shard-by block), the spread of the blocks' values giving each quantity's standard error
 # (kin-blocks); the profiles set BLOCKS, results.md compares the blocks' length with the runs'
@@ -69,12 +71,12 @@ $(OUT)/I%/run.xyz: $(TOOLS)/kin-shear profile-$(PROFILE).mk
 	else \
 	  $(TOOLS)/kin-shear --inertial $* --grains $(GRAINS) --length $(LENGTH) --preshear $(PRESHEAR) \
 	    --strain $(STRAIN) --every $(EVERY) --steps-per-contact $(STEPS_PER_CONTACT) --threads $(THREADS) \
-	    --checkpoint $(@D)/run.ckpt -o $@; \
+	    $(KIN_SHEAR_OPTIONS) --checkpoint $(@D)/run.ckpt -o $@; \
 	fi
 
 # The flow from LAMMPS: the same system (lammps/shear.lmp says how each part maps), its
 # frames a dump, its rheology fix ave/time's file beside it.
-$(OUT)/I%/run.dump: lammps/shear.lmp lammps/contact.lmp profile-$(PROFILE).mk
+$(OUT)/I%/run.dump: lammps/shear.lmp lammps/contact.lmp lammps/segment.lmp profile-$(PROFILE).mk
 	@mkdir -p $(@D)
 	cd $(@D) && $(MPIRUN) -np $(RANKS) $(LMP) -in $(abspath lammps/shear.lmp) -log run.log -screen none -var dir $(abspath lammps) \
 	  -var I $* -var N $(GRAINS) -var L $(LENGTH) -var preshear $(PRESHEAR) -var strain $(STRAIN) \
@@ -155,14 +157,24 @@ $(OUT)/fig%.png: fig%.gp $(OUT)/summary.tsv $(OUT)/results.md common.gp
 	gnuplot -e "out='$@'; dir='$(OUT)'; inertia='$(INERTIA)'" $<
 
 # Do LAMMPS's flows (SIM=lammps) agree with kin-shear's? mu, phi, sigma(v_y) and sigma(eps_s)
-# at the inertial numbers AGREE, with block-average errors (agreement.sh); exit 1 if not.
+# at the inertial numbers AGREE, with block-average errors (agreement.sh); exit 1 if not. Both
+# run one contact law: kin-shear with LAMMPS's Coulomb cap mu |F_n| (--friction-cap magnitude;
+# its own default, mu max(F_n, 0), moves phi and mu at I = 0.1 by more than their errors). The
+# runs are AGREE_STRAIN strains long in AGREE_BLOCKS blocks, each several autocorrelation times
+# of the solid fraction (0.7 strain at I = 0.1): the profile's own half-strain blocks give errors
+# too small to judge by (examples/paper/measured/README.md).
 AGREE ?= 0.1 0.01
+AGREE_STRAIN ?= 30
+AGREE_BLOCKS ?= 10
+agree_out = out/$(PROFILE)-agree$(AGREE_STRAIN)
 agreed = $(foreach i,$(AGREE),$(1)/I$(i)/pdf.tsv $(1)/I$(i)/rheology.tsv $(1)/I$(i)/blocks/done)
-agreement: out/$(PROFILE)-agreement.tsv
-out/$(PROFILE)-agreement.tsv: agreement.sh
-	$(MAKE) SIM=kin $(call agreed,out/$(PROFILE))
-	$(MAKE) SIM=lammps $(call agreed,out/$(PROFILE)-lammps)
-	TOOLS=$(TOOLS) ./agreement.sh out/$(PROFILE) out/$(PROFILE)-lammps $(AGREE) > $@.part
+agreement: $(agree_out).tsv
+$(agree_out).tsv: agreement.sh
+	$(MAKE) SIM=kin OUT=$(agree_out)-kin STRAIN=$(AGREE_STRAIN) BLOCKS=$(AGREE_BLOCKS) \
+	  KIN_SHEAR_OPTIONS="--friction-cap magnitude" $(call agreed,$(agree_out)-kin)
+	$(MAKE) SIM=lammps OUT=$(agree_out)-lammps STRAIN=$(AGREE_STRAIN) BLOCKS=$(AGREE_BLOCKS) \
+	  $(call agreed,$(agree_out)-lammps)
+	TOOLS=$(TOOLS) ./agreement.sh $(agree_out)-kin $(agree_out)-lammps $(AGREE) > $@.part
 	mv $@.part $@
 
 # Does kin-shear's time step matter? The same flows at the other of 25 and 50 steps per contact

@@ -53,6 +53,21 @@ grep -v '^#' $dir/results.tsv | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) 
     if ($c["quantity"] !~ /_(ddof1|partial|tiled)$/ && !($c["chi_squared"] >= 0 && $c["error_scale"] >= 1)) {
       print "FAIL: results.tsv: " $c["quantity"] " is not a weighted fit"; bad = 1 } }
   END { exit bad }' || fail=1
+# The mean flow is the shear profile: the least-squares slope of dvx against y over each frame's
+# grains, averaged over the frames, within 0.1 gdot of 0 (kin-nonaffine takes gdot y off; the
+# profile of these small flows fluctuates by several percent: kin-shear's, -0.055, -0.008 and
+# -0.006 gdot at I = 0.1, 0.3, 1). Both simulators keep it so while the height follows the
+# pressure (each grain's vx moves with the flow where the rescaling moves it); LAMMPS's flows
+# without that kept the slope the compaction left: 0.25 gdot too steep at I = 1.
+for I in $(awk '$1 == "INERTIA" { $1 = $2 = ""; print }' profile-tiny.mk); do
+  "$tools/kin-convert" -q --columns y,dvx --to extxyz $dir/I$I/flow.xyz - | awk -v gdot="$I" -v I="$I" '
+    function frame() { if (n > 1) { total += (syv - sy * sv / n) / (syy - sy * sy / n) / gdot; frames++ } }
+    /^[0-9]+$/ { frame(); n = sy = sv = syy = syv = 0; getline; next }
+    { n++; sy += $1; sv += $2; syy += $1 * $1; syv += $1 * $2 }
+    END { frame(); slope = total / frames
+          printf "I = %s: mean flow slope - gdot = %.4f gdot\n", I, slope > "/dev/stderr"
+          if (!(slope > -0.1 && slope < 0.1)) { printf "FAIL: I = %s: the mean flow has slope gdot %+.3f gdot\n", I, slope; exit 1 } }' || fail=1
+done
 grep -q "| eq3 | sigma_vy |" $dir/results.md || { echo "FAIL: results.md has no eq. (3) row"; fail=1; }
 [ "$fail" -eq 0 ] && echo "paper Makefile, tiny profile ($sim): all figures and tables, numbers in range"
 exit "$fail"
