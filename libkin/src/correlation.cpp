@@ -237,7 +237,7 @@ void CorrelationAlongY::add(const Box& box, int dim, std::span<const double> x, 
   grains_ += static_cast<std::int64_t>(m);
 }
 
-// Each separation's grains gathered on their own, from cells about its point: any box.
+// Each separation's grains gathered on their own, from cells about its point: any periodic box.
 void CorrelationAlongY::add_by_separation(const Box& box, int dim, const std::vector<Vec3>& r,
                                           const std::vector<Vec3>& s, const std::vector<double>& v, double reach,
                                           std::vector<double>& contribution) const {
