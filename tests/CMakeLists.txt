@@ -97,7 +97,7 @@ add_test(NAME paper.tiny COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper/run.sh $
 set_tests_properties(paper.tiny PROPERTIES LABELS paper SKIP_RETURN_CODE 77 TIMEOUT 900)
 # The same with the flows from LAMMPS on 2 MPI ranks (examples/paper/lammps), and the LAMMPS
 # contact law's restitution in a binary collision. (The agreement of LAMMPS's and kin-shear's
-# flows at the quick size over 30 strains takes 35 minutes: make -C examples/paper agreement, not a
+# flows at the quick size over 30 strains takes 40 minutes: make -C examples/paper agreement, not a
 # test.)
 add_test(NAME paper.tiny_lammps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper/run.sh ${KIN_TOOLS_DIR} ${PROJECT_SOURCE_DIR} lammps)
 set_tests_properties(paper.tiny_lammps PROPERTIES LABELS paper SKIP_RETURN_CODE 77 TIMEOUT 900 PROCESSORS 2)

@@ -8,7 +8,7 @@
 #   make SIM=lammps RANKS=4   # the flows from LAMMPS (lammps/shear.lmp, mpirun -np 4 lmp), into
 #                             # out/PROFILE-lammps through the same pipelines and figures
 #   make agreement            # LAMMPS's flows against kin-shear's at I = 0.1, 0.01 over 30
-#                             # strains (35 min at the quick size on 2 cores: out/quick-agree30.tsv)
+#                             # strains (40 min at the quick size on 2 cores: out/quick-agree30.tsv)
 #   make timestep             # kin-shear at 25 steps per contact time against 50 (or 50
 #                             # against 25): AGREE=1 0.1 0.01 gives out/quick-timestep.tsv
 #
