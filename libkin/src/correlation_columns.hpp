@@ -9,7 +9,8 @@
 // consecutive k). For separations in equal steps h the weights along the run follow from one
 // another, w_{k+1} = w_k rho_k with rho_k = exp((2 h t_k - h^2)/l^2) and rho_{k+1} = rho_k
 // exp(-2 h^2 / l^2) (t_k = dy - D_k): two exponentials a grain instead of one a separation,
-// re-seeded every 16 steps so that the rounding stays below 1e-14 relative.
+// re-seeded every 16 steps so that the rounding stays that of a few products (the test against
+// a brute-force sum holds the correlation to 1e-12).
 #include <cstddef>
 #include <span>
 #include <vector>
