@@ -203,8 +203,8 @@ void CorrelationAlongY::add(const Box& box, int dim, std::span<const double> x, 
   require_points(box, dim, x, y, z, values, "correlations");
   const std::size_t n = x.size();
   const double mean = frame_mean(values);
-  // Wrapped positions and their fractional coordinates; NaN grains take no part.
-  std::vector<Vec3> r, s;
+  // Wrapped positions; NaN grains take no part.
+  std::vector<Vec3> r;
   std::vector<double> v;
   const double z_centre = box.centre()[2];
   for (std::size_t i = 0; i < n; ++i) {
@@ -212,7 +212,6 @@ void CorrelationAlongY::add(const Box& box, int dim, std::span<const double> x, 
     Vec3 p{x[i], y[i], dim == 3 ? z[i] : z_centre};
     box.wrap(p);
     r.push_back(p);
-    s.push_back(box.to_fractional(p));
     v.push_back(values[i] - mean);
   }
   const std::size_t m = v.size();
@@ -227,7 +226,7 @@ void CorrelationAlongY::add(const Box& box, int dim, std::span<const double> x, 
                  "the correlation of " + std::to_string(m) + " grains at " + std::to_string(k_count) + " separations");
   std::vector<double> contribution(m * k_count, 0.0);
   if (!detail::correlation_by_columns(box, dim, r, v, deltas_, width_, reach, contribution)) {
-    add_by_separation(box, dim, r, s, v, reach, contribution);
+    add_by_separation(box, dim, r, v, reach, contribution);
   }
   for (std::size_t i = 0; i < m; ++i) {
     for (std::size_t k = 0; k < k_count; ++k) numerator_[k] += contribution[i * k_count + k];
@@ -239,9 +238,11 @@ void CorrelationAlongY::add(const Box& box, int dim, std::span<const double> x, 
 
 // Each separation's grains gathered on their own, from cells about its point: any periodic box.
 void CorrelationAlongY::add_by_separation(const Box& box, int dim, const std::vector<Vec3>& r,
-                                          const std::vector<Vec3>& s, const std::vector<double>& v, double reach,
+                                          const std::vector<double>& v, double reach,
                                           std::vector<double>& contribution) const {
   const std::size_t m = v.size(), k_count = deltas_.size();
+  std::vector<Vec3> s(m);
+  for (std::size_t i = 0; i < m; ++i) s[i] = box.to_fractional(r[i]);
   const Grid grid(box, dim, reach, s, r, v);
   const double inv_l2 = 1.0 / (width_ * width_), reach2 = reach * reach;
 #pragma omp parallel

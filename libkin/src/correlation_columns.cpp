@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 
 namespace kin::detail {
 
@@ -23,14 +22,13 @@ int floor_div(int a, int n) { return a >= 0 ? a / n : -((-a + n - 1) / n); }
 // a and c (2D: x along a), y ascending in each column; positions moved to the image whose
 // lattice coordinates lie in [0, 1), so that a column's image shift is whole edges.
 struct Columns {
-  int dim;
   int n[2] = {1, 1};  // columns along a (x) and c (z)
   double lo_x, lo_z, lx, lz, xz;
   std::vector<std::uint32_t> start;
   std::vector<double> x, y, z, v;
 
   Columns(const Box& box, int d, double reach, const std::vector<Vec3>& r, const std::vector<double>& values)
-      : dim(d), lo_x(box.lo[0]), lo_z(box.lo[2]), lx(box.length(0)), lz(box.length(2)), xz(d == 3 ? box.xz : 0.0) {
+      : lo_x(box.lo[0]), lo_z(box.lo[2]), lx(box.length(0)), lz(box.length(2)), xz(d == 3 ? box.xz : 0.0) {
     // The distance between lines of equal coordinate along a, and along c.
     const double across_a = d == 3 ? lx * lz / std::hypot(xz, lz) : lx;
     n[0] = static_cast<int>(across_a * kStencil / reach);
@@ -117,9 +115,6 @@ struct Scratch {
 bool correlation_by_columns(const Box& box, int dim, const std::vector<Vec3>& r, const std::vector<double>& v,
                             std::span<const double> deltas, double width, double reach,
                             std::vector<double>& contribution) {
-  for (int a = 0; a < dim; ++a) {
-    if (!box.periodic[a]) return false;
-  }
   if (dim == 3 && box.yz != 0.0) return false;
   const Separations sep(deltas);
   if (!sep.ascending || r.empty()) return false;

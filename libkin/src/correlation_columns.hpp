@@ -20,9 +20,10 @@
 namespace kin::detail {
 
 // The field at every separation of every grain i: contribution[i * K + k] = v_i * field_k
-// (0 where no grain is within reach). False, with nothing written, where the box is not one
-// this path handles (a non-periodic axis, a tilt yz, too few columns across, separations not
-// ascending): the caller then gathers each separation's grains on its own.
+// (0 where no grain is within reach), for a box periodic along every axis (the caller refuses
+// others). False, with nothing written, where the box is not one this path handles (a tilt yz,
+// too few columns across, separations not ascending): the caller then gathers each
+// separation's grains on its own.
 bool correlation_by_columns(const Box& box, int dim, const std::vector<Vec3>& r, const std::vector<double>& v,
                             std::span<const double> deltas, double width, double reach,
                             std::vector<double>& contribution);

@@ -1,5 +1,6 @@
 // Checkpoints: the exact state of a run (doubles bit for bit), so that a restart continues as
-// if the run had not stopped. Layout (version 3: 2 and the friction cap), every number a little-endian 64-bit word:
+// if the run had not stopped. Layout (version 3: version 2's and the friction cap), every number
+// a little-endian 64-bit word:
 //   "KINCKPT\n", version, payload length, payload, CRC-32 of everything before it.
 // The payload holds the run's parameters and counter, the simulation's state field by field
 // (codec.hpp), and the caller's extra bytes. A checkpoint of another version, a cut one, or

@@ -11,8 +11,8 @@
 // Grains count within reach 3l (weights down to exp(-9)), strictly: at D = 3l a grain's own
 // image is left out. All separations of a grain are gathered at once from columns along y
 // (correlation_columns.hpp) in a box tilted at most in xy and xz; otherwise each on its own.
-// (kin-corr, 10^4 grains x 20 frames, 41 separations, the other core busy: 2D 2.73 s -> 2.24 s,
-// 3D 21.1 s -> 10.3 s.)
+// (kin-corr, 10^4 grains x 20 frames, 41 separations, 2 threads, best of 3 on a quiet machine:
+// 2D 1.66 s -> 1.20 s, 3D 9.66 s -> 4.25 s; bench/README.md.)
 //
 // The map: the same coarse-grained field on a grid over the box (in the box's own coordinates,
 // so that it is periodic across Lees-Edwards images too; 3D frames: a 3D grid), and its
@@ -55,8 +55,8 @@ class CorrelationAlongY {
   void reset();
 
  private:
-  void add_by_separation(const Box& box, int dim, const std::vector<Vec3>& r, const std::vector<Vec3>& s,
-                         const std::vector<double>& v, double reach, std::vector<double>& contribution) const;
+  void add_by_separation(const Box& box, int dim, const std::vector<Vec3>& r, const std::vector<double>& v,
+                         double reach, std::vector<double>& contribution) const;
   std::vector<double> deltas_;
   double width_;
   std::vector<double> numerator_;
