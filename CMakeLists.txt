@@ -19,7 +19,16 @@ if(KIN_SANITIZE)
 endif()
 
 find_package(ZLIB REQUIRED)
+# HDF5 from its static library: Debian's shared one loads libcurl and some thirty libraries
+# behind it (for an S3 driver kin never opens), and loading them was four fifths of the start
+# of every kin process (bench/README.md, "tool start"). The static library's own dependencies
+# are named here; --as-needed leaves out those nothing calls (curl, crypto).
+set(HDF5_USE_STATIC_LIBRARIES ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
+set(kin_hdf5_dependencies ${HDF5_C_LIBRARIES})
+list(REMOVE_ITEM kin_hdf5_dependencies ${HDF5_C_LIBRARY_hdf5})
+set_property(TARGET hdf5::hdf5 APPEND PROPERTY INTERFACE_LINK_LIBRARIES ${kin_hdf5_dependencies})
+add_link_options(LINKER:--as-needed)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
