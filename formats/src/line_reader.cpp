@@ -11,17 +11,25 @@ constexpr std::size_t kBlock = 1 << 20;
 }
 
 LineReader::LineReader(std::unique_ptr<ByteSource> source, std::string name)
-    : source_(std::move(source)), name_(std::move(name)), buf_(kBlock) {}
+    : source_(std::move(source)),
+      name_(std::move(name)),
+      buf_(std::make_unique_for_overwrite<char[]>(kBlock)),
+      capacity_(kBlock) {}
 
 bool LineReader::fill() {
   if (eof_) return false;
   if (pos_ > 0) {
-    std::memmove(buf_.data(), buf_.data() + pos_, end_ - pos_);
+    std::memmove(buf_.get(), buf_.get() + pos_, end_ - pos_);
     end_ -= pos_;
     pos_ = 0;
   }
-  if (end_ == buf_.size()) buf_.resize(buf_.size() * 2);  // a line longer than the block
-  const std::size_t got = source_->read(buf_.data() + end_, buf_.size() - end_);
+  if (end_ == capacity_) {  // a line longer than the block
+    auto bigger = std::make_unique_for_overwrite<char[]>(2 * capacity_);
+    std::memcpy(bigger.get(), buf_.get(), end_);
+    buf_ = std::move(bigger);
+    capacity_ *= 2;
+  }
+  const std::size_t got = source_->read(buf_.get() + end_, capacity_ - end_);
   if (got == 0) {
     eof_ = true;
     return false;
@@ -33,12 +41,12 @@ bool LineReader::fill() {
 bool LineReader::next(std::string_view& line) {
   std::size_t scanned = pos_;
   for (;;) {
-    const void* nl = std::memchr(buf_.data() + scanned, '\n', end_ - scanned);
+    const void* nl = std::memchr(buf_.get() + scanned, '\n', end_ - scanned);
     if (nl != nullptr) {
-      const auto at = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.data());
+      const auto at = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.get());
       std::size_t len = at - pos_;
       if (len > 0 && buf_[at - 1] == '\r') --len;
-      line = std::string_view(buf_.data() + pos_, len);
+      line = std::string_view(buf_.get() + pos_, len);
       pos_ = at + 1;
       ++line_;
       return true;
@@ -49,7 +57,7 @@ bool LineReader::next(std::string_view& line) {
       // Last line without a newline.
       std::size_t len = end_ - pos_;
       if (buf_[end_ - 1] == '\r') --len;
-      line = std::string_view(buf_.data() + pos_, len);
+      line = std::string_view(buf_.get() + pos_, len);
       pos_ = end_;
       ++line_;
       return true;
@@ -62,7 +70,7 @@ bool LineReader::peek(std::string_view& line) {
   const std::int64_t number = line_;
   if (!next(line)) return false;
   // next() left the line in the buffer (fill() may have moved it to the front): step back to it.
-  pos_ = static_cast<std::size_t>(line.data() - buf_.data());
+  pos_ = static_cast<std::size_t>(line.data() - buf_.get());
   line_ = number;
   return true;
 }
@@ -102,12 +110,12 @@ const std::vector<std::string_view>& LineReader::next_batch(std::size_t max, std
   if (max == 0 || !next(line)) return lines;
   lines.push_back(line);
   while (lines.size() < max) {
-    const void* nl = std::memchr(buf_.data() + pos_, '\n', end_ - pos_);
+    const void* nl = std::memchr(buf_.get() + pos_, '\n', end_ - pos_);
     if (nl == nullptr) break;
-    const auto at = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.data());
+    const auto at = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.get());
     std::size_t len = at - pos_;
     if (len > 0 && buf_[at - 1] == '\r') --len;
-    lines.emplace_back(buf_.data() + pos_, len);
+    lines.emplace_back(buf_.get() + pos_, len);
     pos_ = at + 1;
     ++line_;
   }

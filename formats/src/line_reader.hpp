@@ -39,7 +39,11 @@ class LineReader {
   bool fill();  // moves the unread tail to the front and reads more; false at end of input
   std::unique_ptr<ByteSource> source_;
   std::string name_;
-  std::vector<char> buf_;
+  // Not a vector: its zeroing of the block was most of the time a small table took to read
+  // (a 1 MiB block is 256 pages each faulted in by the zeroing; read() faults in only those
+  // the input fills).
+  std::unique_ptr<char[]> buf_;
+  std::size_t capacity_;
   std::size_t pos_ = 0;
   std::size_t end_ = 0;
   bool eof_ = false;
