@@ -1,4 +1,6 @@
 // kin-merge: tables of parts of the frames added up into the table of all of them.
+#include <algorithm>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,6 +41,75 @@ void merge_all(kin::Table first, const std::vector<std::string>& paths, const st
   out.close();
 }
 
+// The tables at paths (one statistic over parts of the frames) merged into output.
+void merge_tables(const std::vector<std::string>& paths, const std::string& output) {
+  kin::Table first = kin::formats::read_table(paths[0]);
+  const std::string tool = tool_of(first);
+  try {
+    if (tool == "kin-pdf") {
+      merge_all<kin::tools::PdfResult>(std::move(first), paths, output);
+    } else if (tool == "kin-rev") {
+      merge_all<kin::tools::RevResult>(std::move(first), paths, output);
+    } else if (tool == "kin-corr") {
+      merge_all<kin::tools::CorrResult>(std::move(first), paths, output);
+    } else if (tool == "kin-zones") {
+      merge_all<kin::tools::ZonesResult>(std::move(first), paths, output);
+    } else {
+      throw kin::Error(paths[0] + ": a " + tool +
+                       " table: kin-merge adds kin-pdf, kin-rev, kin-corr and kin-zones tables");
+    }
+  } catch (const kin::Error& e) {
+    const std::string what = e.what();
+    // Errors reading the first table name it; the others name theirs already.
+    bool named = false;
+    for (const auto& p : paths) named = named || what.rfind(p + ":", 0) == 0;
+    if (named) throw;
+    throw kin::Error(paths[0] + ": " + what);
+  }
+}
+
+// The names of the tables (*.tsv, *.tsv.gz) in a folder, sorted.
+std::vector<std::string> tables_in(const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw kin::Error(folder + ": not a folder");
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    const bool table = name.ends_with(".tsv") || name.ends_with(".tsv.gz");
+    if (table && entry.is_regular_file()) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// --into: each table of the first folder merged with the same-named tables of the others into
+// into/NAME. One process for a part's every table: a kin process starts in ~8 ms, and five
+// of those a flow were a third of a cluster merge job's time (examples/cluster).
+void merge_folders(const std::vector<std::string>& folders, const std::string& into) {
+  const std::vector<std::string> names = tables_in(folders[0]);
+  if (names.empty()) throw kin::Error(folders[0] + ": holds no tables (*.tsv, *.tsv.gz)");
+  for (std::size_t k = 1; k < folders.size(); ++k) {
+    const std::vector<std::string> others = tables_in(folders[k]);
+    for (const auto& name : names) {
+      if (!std::binary_search(others.begin(), others.end(), name)) {
+        throw kin::Error(folders[k] + ": has no " + name + " (" + folders[0] + " has)");
+      }
+    }
+    for (const auto& name : others) {
+      if (!std::binary_search(names.begin(), names.end(), name)) {
+        throw kin::Error(folders[k] + ": has " + name + ", " + folders[0] + " has not");
+      }
+    }
+  }
+  std::filesystem::create_directories(into);
+  for (const auto& name : names) {
+    std::vector<std::string> paths;
+    for (const auto& folder : folders) paths.push_back((std::filesystem::path(folder) / name).string());
+    merge_tables(paths, (std::filesystem::path(into) / name).string());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,13 +120,20 @@ int main(int argc, char** argv) {
       "exactly, sums and the numbers derived from them to round-off (1e-12 relative), in any order and "
       "grouping (a merged table merges again). Tables of other tools or other settings (columns, bins, "
       "range, widths, coarse-graining, ...) are refused, naming the setting. kin-pdf tables merge only when "
-      "made with --range (without it each part's bins span its own min:max).",
+      "made with --range (without it each part's bins span its own min:max). With --into, the inputs are "
+      "folders of tables, one folder a part: each table (*.tsv, *.tsv.gz) of the first is merged with the "
+      "same-named ones of the others into DIR; every folder must hold the same tables.",
       "kin-merge"};
   std::vector<std::string> paths;
-  std::string output = "-";
+  std::string output = "-", into;
   kin::tools::Verbosity verbosity;
-  app.add_option("tables", paths, "Tables to merge ('-' for stdin, once)")->required();
-  app.add_option("-o,--output", output, "Write the merged table to FILE instead of stdout")->capture_default_str();
+  app.add_option("tables", paths, "Tables to merge ('-' for stdin, once), or folders of tables with --into")
+      ->required();
+  auto* output_option =
+      app.add_option("-o,--output", output, "Write the merged table to FILE instead of stdout")->capture_default_str();
+  app.add_option("--into", into, "The inputs are folders of tables: write each merged table to DIR (made if need be)")
+      ->option_text("DIR")
+      ->excludes(output_option);
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
     for (std::size_t k = 0; k < paths.size(); ++k) {
@@ -64,28 +142,10 @@ int main(int argc, char** argv) {
         if (paths[j] == paths[k]) throw CLI::ValidationError("tables", "'" + paths[k] + "' is given twice");
       }
     }
-    kin::Table first = kin::formats::read_table(paths[0]);
-    const std::string tool = tool_of(first);
-    try {
-      if (tool == "kin-pdf") {
-        merge_all<kin::tools::PdfResult>(std::move(first), paths, output);
-      } else if (tool == "kin-rev") {
-        merge_all<kin::tools::RevResult>(std::move(first), paths, output);
-      } else if (tool == "kin-corr") {
-        merge_all<kin::tools::CorrResult>(std::move(first), paths, output);
-      } else if (tool == "kin-zones") {
-        merge_all<kin::tools::ZonesResult>(std::move(first), paths, output);
-      } else {
-        throw kin::Error(paths[0] + ": a " + tool +
-                         " table: kin-merge adds kin-pdf, kin-rev, kin-corr and kin-zones tables");
-      }
-    } catch (const kin::Error& e) {
-      const std::string what = e.what();
-      // Errors reading the first table name it; the others name theirs already.
-      bool named = false;
-      for (const auto& p : paths) named = named || what.rfind(p + ":", 0) == 0;
-      if (named) throw;
-      throw kin::Error(paths[0] + ": " + what);
+    if (into.empty()) {
+      merge_tables(paths, output);
+    } else {
+      merge_folders(paths, into);
     }
     return 0;
   });

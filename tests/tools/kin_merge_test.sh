@@ -113,5 +113,32 @@ expect_status 1 "$TOOLS/kin-pdf" -c dvx --range -0.5:0.5 --shard 12/12 grad.xyz
 expect_stderr "kin-pdf: error: grad.xyz: shard 12/12 holds no frames (the selection has 11)"
 expect_status 2 "$TOOLS/kin-corr" -c dvy --grid-cells 40,42 grad.xyz
 expect_stderr "kin-corr: error: --grid-cells: is for --map"
+
+# --into: folders of a part's tables each (pdf gzipped), merged table by table into a folder,
+# the same bytes as merging each table alone.
+mkdir -p part1 part2
+gzip -c p1.tsv > part1/pdf.tsv.gz && cp c1.tsv part1/corr.tsv && table part1/corrmap.tsv kin-corr -c dvy --map --shard 1/2
+cp p2.tsv.gz part2/pdf.tsv.gz && table part2/corr.tsv kin-corr -c dvy --shard 2/2 &&
+  table part2/corrmap.tsv kin-corr -c dvy --map --shard 2/2
+expect_status 0 "$TOOLS/kin-merge" -q --into merged part1 part2
+for name in pdf.tsv.gz corr.tsv corrmap.tsv; do
+  "$TOOLS/kin-merge" -q -o "alone-$name" "part1/$name" "part2/$name"
+  cmp -s <(gzip -cdf "merged/$name") <(gzip -cdf "alone-$name") && pass || fail "--into: merged/$name differs from its merge alone"
+done
+[ "$(ls merged | wc -l)" -eq 3 ] && pass || fail "--into wrote other than the 3 tables: $(ls merged)"
+# Folders that do not hold the same tables, and what is not a folder, are refused.
+rm part2/corr.tsv
+expect_status 1 "$TOOLS/kin-merge" --into again part1 part2
+expect_stderr "kin-merge: error: part2: has no corr.tsv (part1 has)"
+cp c1.tsv part2/corr.tsv && cp c1.tsv part2/extra.tsv
+expect_status 1 "$TOOLS/kin-merge" --into again part1 part2
+expect_stderr "kin-merge: error: part2: has extra.tsv, part1 has not"
+expect_status 1 "$TOOLS/kin-merge" --into again part1 p1.tsv
+expect_stderr "kin-merge: error: p1.tsv: not a folder"
+mkdir -p none
+expect_status 1 "$TOOLS/kin-merge" --into again none part1
+expect_stderr "kin-merge: error: none: holds no tables (*.tsv, *.tsv.gz)"
+expect_status 2 "$TOOLS/kin-merge" --into again -o x.tsv part1 part2
+[ ! -e again ] && pass || fail "a refused --into made its folder"
 expect_status 0 "$TOOLS/kin-merge" --help
 finish
