@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The scheduler's cost (issue 13): the statistics of FLOW... (examples/cluster/analyse.sh) as
-# Slurm job arrays of PARTS parts each plus their merge jobs, on the one-node cluster of
+# one Slurm job array of PARTS parts of each flow plus its merge job, on the one-node cluster of
 # tests/cluster/slurm_cluster.sh, against the same analyses of the whole flows run two at a
 # time on the same machine (GNU parallel -j2, as make -j2 would). Prints a kin table of the two
 # wall times (the best of REPEATS alternate runs of each, 3 by default) and their ratio. Needs
@@ -28,11 +28,10 @@ for r in $(seq "$repeats"); do
   t0=$(date +%s.%N)
   printf '%s\n' "${flows[@]}" | parallel --will-cite -j2 "$here/../examples/cluster/analyse.sh" {} "one/{#}"
   t1=$(date +%s.%N)
-  ids=()
-  for k in "${!flows[@]}"; do
-    read -r array merge <<< "$("$here/../examples/cluster/submit.sh" "${flows[$k]}" "split/$k" "$parts")"
-    ids+=("$array" "$merge")
-  done
+  pairs=()
+  for k in "${!flows[@]}"; do pairs+=("${flows[$k]}" "split/$k"); done
+  read -r array merge <<< "$("$here/../examples/cluster/submit.sh" "$parts" "${pairs[@]}")"
+  ids=("$array" "$merge")
   cluster_wait "${ids[@]}"
   t2=$(date +%s.%N)
   if [ -n "${KIN_BENCH_VERBOSE:-}" ]; then

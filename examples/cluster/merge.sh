@@ -10,12 +10,12 @@ if [ $# -ne 2 ]; then
 fi
 out=$1 n=$2
 tools=${KIN_TOOLS:+$KIN_TOOLS/}
-for table in pdf rev corr corrmap zones; do
-  parts=()
-  for k in $(seq "$n"); do
+parts=()
+for k in $(seq "$n"); do
+  for table in pdf rev corr corrmap zones; do
     [ -s "$out/part-$k/$table.tsv" ] || { echo "merge.sh: $out/part-$k/$table.tsv is missing" >&2; exit 1; }
-    parts+=("$out/part-$k/$table.tsv")
   done
-  "${tools}kin-merge" -q -o "$out/$table.tsv" "${parts[@]}"
+  parts+=("$out/part-$k")
 done
+"${tools}kin-merge" -q --into "$out" "${parts[@]}"
 for k in $(seq "$n"); do rm -r "$out/part-$k"; done

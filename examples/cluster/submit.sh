@@ -1,22 +1,40 @@
 #!/usr/bin/env bash
-# submit.sh FLOW OUT N [sbatch options...] : the statistics of FLOW on a Slurm cluster, as a job
-# array of N tasks (each one part of the frames: analyse.sh) and a merge job that runs when
-# every task has succeeded (--dependency=afterok); prints the two job IDs. The tables in OUT are
-# then those of `analyse.sh FLOW OUT` on one machine. Options after N go to both sbatch calls
-# (a partition, an account, --time).
+# submit.sh N FLOW OUT [FLOW OUT ...] [-- SBATCH_OPTION ...] : the statistics of each FLOW on a
+# Slurm cluster, its tables in its OUT, as one job array of N tasks per flow (each task one part
+# of one flow's frames: analyse.sh) and one merge job for every flow that runs when every task
+# has succeeded (--dependency=afterok); prints the two job IDs. The tables in each OUT are then
+# those of `analyse.sh FLOW OUT` on one machine. Options after `--` go to both sbatch calls (a
+# partition, an account, --time). Many flows in one array rather than an array each: each job
+# costs Slurm a launch and each merge job a CPU slot (README.md, "How many parts").
 set -euo pipefail
-if [ $# -lt 3 ]; then
-  echo "usage: submit.sh FLOW OUT N [sbatch options...]" >&2
+usage() {
+  echo "usage: submit.sh N FLOW OUT [FLOW OUT ...] [-- SBATCH_OPTION ...]" >&2
   exit 2
-fi
-flow=$(realpath "$1") out=$(realpath -m "$2") n=$3
-shift 3
+}
+[ $# -ge 3 ] || usage
+n=$1
+shift
+[[ $n =~ ^[1-9][0-9]*$ ]] || { echo "submit.sh: N must be a positive number of parts, not '$n'" >&2; exit 2; }
+pairs=() outs=()
+while [ $# -gt 0 ] && [ "$1" != -- ]; do
+  [ $# -ge 2 ] && [ "$2" != -- ] || usage
+  out=$(realpath -m "$2")
+  for seen in "${outs[@]}"; do
+    # Two flows' parts in one folder would be merged into one table.
+    [ "$seen" != "$out" ] || { echo "submit.sh: $2 is the OUT of two flows" >&2; exit 2; }
+  done
+  pairs+=("$(realpath -m "$1")" "$out") outs+=("$out")
+  shift 2
+done
+[ $# -eq 0 ] || shift  # (the --)
 here=$(cd "$(dirname "$0")" && pwd)
-mkdir -p "$out/logs"
+for out in "${outs[@]}"; do mkdir -p "$out/logs"; done
 export KIN_CLUSTER=$here
-array=$(sbatch --parsable --export=ALL --array="1-$n" --output="$out/logs/analyse-%a.log" "$@" \
-  "$here/analyse.sbatch" "$flow" "$out" "$n")
+# Each task and the merge write their logs in their flow's OUT/logs (analyse.sbatch,
+# merge.sbatch): a Slurm --output pattern cannot name the flow of an array task.
+array=$(sbatch --parsable --export=ALL --array="1-$((n * ${#outs[@]}))" --output=/dev/null "$@" \
+  "$here/analyse.sbatch" "$n" "${pairs[@]}")
 array=${array%%;*}  # (--parsable prints "id;cluster" on a federation)
 merge=$(sbatch --parsable --export=ALL --dependency="afterok:$array" --kill-on-invalid-dep=yes \
-  --output="$out/logs/merge.log" "$@" "$here/merge.sbatch" "$out" "$n")
+  --output=/dev/null "$@" "$here/merge.sbatch" "$n" "${outs[@]}")
 echo "$array ${merge%%;*}"
