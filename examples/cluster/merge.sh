@@ -11,11 +11,11 @@ fi
 out=$1 n=$2
 tools=${KIN_TOOLS:+$KIN_TOOLS/}
 parts=()
-for k in $(seq "$n"); do
+for ((k = 1; k <= n; k++)); do
   for table in pdf rev corr corrmap zones; do
     [ -s "$out/part-$k/$table.tsv" ] || { echo "merge.sh: $out/part-$k/$table.tsv is missing" >&2; exit 1; }
   done
   parts+=("$out/part-$k")
 done
 "${tools}kin-merge" -q --into "$out" "${parts[@]}"
-for k in $(seq "$n"); do rm -r "$out/part-$k"; done
+rm -r "${parts[@]}"

@@ -89,10 +89,12 @@ CONF
 # cluster_wait JOBID... : waits until the jobs have left the queue; 0 when all COMPLETED.
 cluster_wait() {
   local job state _
-  # (Every 0.1 s, for 6 min at most: bench/cluster.sh times the jobs by this wait.)
-  for _ in $(seq 3600); do
+  # Every 0.2 s, for 6 min at most. (bench/cluster.sh times the jobs by this wait; a squeue
+  # costs 7 ms of CPU here besides slurmctld's and munged's share, so polling more often slows
+  # the jobs it waits for on the same two CPUs.)
+  for _ in $(seq 1800); do
     [ -z "$(squeue -h -j "$(IFS=,; echo "$*")" 2> /dev/null)" ] && break
-    sleep 0.1
+    sleep 0.2
   done
   for job in "$@"; do
     state=$(scontrol show job "$job" 2> /dev/null | grep -o 'JobState=[A-Z_]*' | sort -u)
