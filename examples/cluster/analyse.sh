@@ -28,5 +28,4 @@ mkdir -p "$out"
 "${tools}kin-rev" -q "${shard[@]}" -c eps_s,w,eps_v,dvy --widths "$widths" --threshold 0.95,0.9 "$flow" > "$out/rev.tsv"
 "${tools}kin-corr" -q "${shard[@]}" -c dvy "$flow" > "$out/corr.tsv"
 "${tools}kin-corr" -q "${shard[@]}" -c dvy --map --grid-cells "$grid_cells" "$flow" > "$out/corrmap.tsv"
-# (The frames with the zone flags are not needed for the statistics: not written to a file.)
-"${tools}kin-zones" -q "${shard[@]}" -c eps_s,w,eps_v --report "$out/zones.tsv" "$flow" > /dev/null
+"${tools}kin-zones" -q "${shard[@]}" -c eps_s,w,eps_v --report "$out/zones.tsv" --report-only "$flow"

@@ -31,6 +31,16 @@ awk -F'\t' '$1 == $2 && $1 != "a" && $5 != 1 { bad = 1 } END { exit bad }' zones
 awk -F'\t' '$1 == "eps_s" && $2 == "w" { ok = ($3 > 0.01 && $3 < 0.1) } END { exit !ok }' zones.tsv && pass ||
   fail "kin-zones: outlier fraction out of range"
 expect_status 2 "$TOOLS/kin-zones" -c eps_s --report - flow.xyz
+# --report-only: the same report, to a file or stdout, and no frames.
+expect_status 0 "$TOOLS/kin-zones" -c eps_s,w --report only.tsv --report-only flow.xyz
+cmp -s zones.tsv only.tsv && pass || fail "kin-zones --report-only: another report: $(diff zones.tsv only.tsv | head -5)"
+[ ! -s "$work/out" ] && pass || fail "kin-zones --report-only wrote frames"
+expect_status 0 "$TOOLS/kin-zones" -c eps_s,w --report - --report-only flow.xyz
+cmp -s zones.tsv "$work/out" && pass || fail "kin-zones --report - --report-only: another report"
+expect_status 2 "$TOOLS/kin-zones" -c eps_s --report-only flow.xyz
+expect_stderr "kin-zones: error: --report-only: needs --report FILE"
+expect_status 2 "$TOOLS/kin-zones" -c eps_s --report z.tsv --report-only -o z.xyz flow.xyz
+expect_stderr "kin-zones: error: --report-only: writes no frames for -o"
 expect_status 1 "$TOOLS/kin-zones" -c nosuch -o none.xyz flow.xyz
 expect_stderr "kin-zones: error: flow.xyz: frame 0: no column 'nosuch'"
 
