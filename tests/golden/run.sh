@@ -62,7 +62,11 @@ for cases_file in "$@"; do
   for file in "$expected"/*; do
     [ -e "$file" ] || continue
     base=$(basename "$file")
-    printf '%s\n' "${ran[@]}" | grep -qxF "${base%.*}" && continue
+    # (Not `printf ... | grep -q`: bash's printf writes a line at a time, and under pipefail
+    # the SIGPIPE it gets once grep has matched and left made a found case look missing.)
+    found=0
+    for name in "${ran[@]}"; do [ "$name" = "${base%.*}" ] && found=1 && break; done
+    [ "$found" -eq 1 ] && continue
     if [ "$update" -eq 1 ]; then
       rm "$file" && echo "removed ${file#"$root"/}"
     else
