@@ -17,9 +17,8 @@ int main(int argc, char** argv) {
       "Flag each grain whose value lies more than K standard deviations (ddof 0) from its frame's mean, "
       "for each column: a column <col>_zone is added, +1 (hot), -1 (cold) or 0 (and 0 for NaN), and the "
       "frames pass on (extended XYZ on stdout, or -o FILE). The report (--report FILE, a TSV; '-' for "
-      "stdout when the frames go to -o or with --report-only) gives each column's outlier fraction and, for each pair "
-      "of "
-      "columns, the share of their outliers on the same grains, N(A and B) / sqrt(N(A) N(B)), beside "
+      "stdout when the frames go to -o or with --report-only) gives each column's outlier fraction and, "
+      "for each pair of columns, the share of their outliers on the same grains, N(A and B) / sqrt(N(A) N(B)), beside "
       "what chance gives for independent columns, sqrt(P(A) P(B)), and their ratio, with the counts "
       "(kin-merge adds reports of parts of the frames). Grains with a NaN in any of the columns are "
       "left out of the report.",
