@@ -20,9 +20,9 @@ endif()
 
 find_package(ZLIB REQUIRED)
 # HDF5 from its static library: Debian's shared one loads libcurl and some thirty libraries
-# behind it (for an S3 driver kin never opens), and loading them was four fifths of the start
-# of every kin process (bench/README.md, "tool start"). The static library's own dependencies
-# are named here; --as-needed leaves out those nothing calls (curl, crypto).
+# behind it (for an S3 driver kin never opens), and loading them was three fifths of the start
+# of every kin process (20.4 -> 7.8 ms: bench/README.md, "Tool start"). The static library's
+# own dependencies are named here; --as-needed leaves out those nothing calls (curl, crypto).
 set(HDF5_USE_STATIC_LIBRARIES ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
 set(kin_hdf5_dependencies ${HDF5_C_LIBRARIES})

@@ -7,34 +7,22 @@
 # partition, an account, --time). Many flows in one array rather than an array each: each job
 # costs Slurm a launch and each merge job a CPU slot (README.md, "How many parts").
 set -euo pipefail
-usage() {
-  echo "usage: submit.sh N FLOW OUT [FLOW OUT ...] [-- SBATCH_OPTION ...]" >&2
-  exit 2
-}
-[ $# -ge 3 ] || usage
-n=$1
-shift
-[[ $n =~ ^[1-9][0-9]*$ ]] || { echo "submit.sh: N must be a positive number of parts, not '$n'" >&2; exit 2; }
-pairs=() outs=()
-while [ $# -gt 0 ] && [ "$1" != -- ]; do
-  [ $# -ge 2 ] && [ "$2" != -- ] || usage
-  out=$(realpath -m "$2")
-  for seen in "${outs[@]}"; do
-    # Two flows' parts in one folder would be merged into one table.
-    [ "$seen" != "$out" ] || { echo "submit.sh: $2 is the OUT of two flows" >&2; exit 2; }
-  done
-  pairs+=("$(realpath -m "$1")" "$out") outs+=("$out")
-  shift 2
+usage="usage: submit.sh N FLOW OUT [FLOW OUT ...] [-- SBATCH_OPTION ...]"
+source "$(dirname "$0")/flows.sh"
+read_flows "$@"
+pairs=()
+for k in "${!flows[@]}"; do
+  outs[$k]=$(realpath -m "${outs[$k]}")  # (the tasks may start in another folder)
+  pairs+=("$(realpath -m "${flows[$k]}")" "${outs[$k]}")
 done
-[ $# -eq 0 ] || shift  # (the --)
 here=$(cd "$(dirname "$0")" && pwd)
 for out in "${outs[@]}"; do mkdir -p "$out/logs"; done
 export KIN_CLUSTER=$here
 # Each task and the merge write their logs in their flow's OUT/logs (analyse.sbatch,
 # merge.sbatch): a Slurm --output pattern cannot name the flow of an array task.
-array=$(sbatch --parsable --export=ALL --array="1-$((n * ${#outs[@]}))" --output=/dev/null "$@" \
+array=$(sbatch --parsable --export=ALL --array="1-$((n * ${#outs[@]}))" --output=/dev/null "${rest[@]}" \
   "$here/analyse.sbatch" "$n" "${pairs[@]}")
 array=${array%%;*}  # (--parsable prints "id;cluster" on a federation)
 merge=$(sbatch --parsable --export=ALL --dependency="afterok:$array" --kill-on-invalid-dep=yes \
-  --output=/dev/null "$@" "$here/merge.sbatch" "$n" "${outs[@]}")
+  --output=/dev/null "${rest[@]}" "$here/merge.sbatch" "$n" "${outs[@]}")
 echo "$array ${merge%%;*}"

@@ -23,6 +23,10 @@ for table in pdf rev corr corrmap zones; do
       fail "${pair#*:}/$table.tsv from GNU parallel differs from the unsplit run: $(cat diff.txt)"
   done
 done
+# Two flows into one folder would merge into one table: refused.
+expect_status 2 "$here/../../examples/cluster/parallel.sh" 2 flow.xyz same flow2.xyz ./same
+expect_stderr "parallel.sh: ./same is the OUT of two flows"
+[ ! -e same ] && pass || fail "a refused run made its OUT"
 # 12 parts of 11 frames: the 12th holds none, and says so.
 expect_status 1 "$here/../../examples/cluster/parallel.sh" 12 flow.xyz over
 grep -q "kin-pdf: error: flow.xyz: shard 12/12 holds no frames (the selection has 11)" "$work/err" && pass ||

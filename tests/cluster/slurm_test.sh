@@ -38,6 +38,8 @@ grep -qx '# frames=11' split/pdf.tsv && pass || fail "the merged pdf does not co
 grep -qx '# frames=7' split2/pdf.tsv && pass || fail "the second flow's merged pdf does not count 7 frames"
 [ ! -e split/part-1 ] && [ ! -e split2/part-1 ] && pass || fail "the parts were left"
 
+expect_status 2 "$here/../../examples/cluster/submit.sh" 2 flow.xyz same flow2.xyz same/ -- --time 5
+expect_stderr "submit.sh: same/ is the OUT of two flows"
 # A task that fails (a flow that is not there) keeps the merge from running.
 jobs=$("$here/../../examples/cluster/submit.sh" 2 nosuch.xyz broken)
 read -r array merge <<< "$jobs"
