@@ -1,4 +1,5 @@
 add_library(formats
+  src/atomic_file.cpp
   src/box_codec.cpp
   src/byte_sink.cpp
   src/byte_source.cpp
@@ -14,7 +15,9 @@ add_library(formats
   src/line_reader.cpp
   src/mercury_reader.cpp
   src/open.cpp
+  src/output_check.cpp
   src/row_parser.cpp
+  src/series.cpp
   src/table_header.cpp
   src/table_reader.cpp
   src/table_text.cpp

@@ -1,4 +1,4 @@
-add_library(kin_tools_common STATIC common/cli.cpp common/frames.cpp common/units.cpp common/statistics/shared.cpp
+add_library(kin_tools_common STATIC common/cli.cpp common/frames.cpp common/outputs.cpp common/units.cpp common/statistics/shared.cpp
             common/statistics/pdf.cpp common/statistics/rev.cpp common/statistics/corr.cpp common/statistics/zones.cpp)
 target_include_directories(kin_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kin_tools_common PUBLIC kin::kin kin::formats CLI11::CLI11 PRIVATE OpenMP::OpenMP_CXX)

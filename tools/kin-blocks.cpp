@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/cli.hpp"
+#include "common/outputs.hpp"
 #include "common/statistics.hpp"
 #include "kin/block_average.hpp"
 #include "kin/error.hpp"
@@ -43,8 +44,10 @@ int main(int argc, char** argv) {
   keys_option->excludes(columns_option);
   app.add_option("--blocks", blocks, "With -c: the number of blocks")->check(kin::tools::integer_range(2, 1000000));
   app.add_option("-o,--output", output, "Write the table to FILE instead of stdout")->capture_default_str();
+  kin::tools::declare_output(app, "-o", output);
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
+    kin::tools::check_outputs(paths);
     std::vector<Row> rows;
     if (!key_list.empty()) {
       if (blocks > 0) throw CLI::ValidationError("--blocks", "with -k the blocks are the tables given");

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
                  "them. A box with no LAMMPS form after the permutation is refused")
       ->type_name("AXES");
   kin::tools::add_verbosity(app, verbosity);
+  kin::tools::declare_output(app, "OUT", output);
 
   return kin::tools::run(app, argc, argv, [&] {
     if (app.count("--output") == 0) {

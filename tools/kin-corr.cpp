@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
                  "parts' first frames differ, and so would their grids)");
   kin::tools::add_diameter_option(app, diameter);
   kin::tools::add_verbosity(app, verbosity);
+  kin::tools::declare_stdout(app);
   return kin::tools::run(app, argc, argv, [&] {
     std::vector<int> cells;
     for (const auto& item : kin::tools::split_list(cells_text)) {

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   app.add_option("-y", yname, "Column of y")->required();
   app.add_option("-e,--y-error", error_name, "Column of y's standard errors: a weighted fit");
   kin::tools::add_verbosity(app, verbosity);
+  kin::tools::declare_stdout(app);
   return kin::tools::run(app, argc, argv, [&] {
     const bool weighted = !error_name.empty();
     std::vector<double> x, y, e;

@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   app.add_option("--cell", cell, "Cell size, in d")->capture_default_str()->check(kin::tools::positive());
   app.add_option("--slab", slab_text, "3D frames: average the slab z=A:B (in d) to a 2D grid");
   app.add_option("-o,--output", output, "Where the grid goes: '-' (a table on stdout) or FILE.vti (3D frames)");
+  kin::tools::declare_output(app, "-o", output);
   kin::tools::add_diameter_option(app, diameter);
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {

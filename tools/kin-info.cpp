@@ -84,7 +84,9 @@ int main(int argc, char** argv) {
   kin::tools::add_dimension_option(app, dim);
   kin::tools::Verbosity verbosity;
   kin::tools::add_verbosity(app, verbosity);
+  kin::tools::declare_stdout(app);
   return kin::tools::run(app, argc, argv, [&] {
+    kin::tools::check_outputs(inputs);
     int status = 0, described = 0;
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       if (kin::tools::stdin_is_terminal_input(inputs[i])) {

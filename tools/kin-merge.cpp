@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "common/cli.hpp"
+#include "common/outputs.hpp"
 #include "common/statistics.hpp"
 #include "kin/error.hpp"
+#include "kin/formats/output_check.hpp"
 #include "kin/formats/table.hpp"
 
 namespace {
@@ -106,7 +108,9 @@ void merge_folders(const std::vector<std::string>& folders, const std::string& i
   for (const auto& name : names) {
     std::vector<std::string> paths;
     for (const auto& folder : folders) paths.push_back((std::filesystem::path(folder) / name).string());
-    merge_tables(paths, (std::filesystem::path(into) / name).string());
+    const std::string output = (std::filesystem::path(into) / name).string();
+    kin::formats::check_outputs({{output, "--into"}}, paths, false);
+    merge_tables(paths, output);
   }
 }
 
@@ -134,6 +138,7 @@ int main(int argc, char** argv) {
   app.add_option("--into", into, "The inputs are folders of tables: write each merged table to DIR (made if need be)")
       ->option_text("DIR")
       ->excludes(output_option);
+  kin::tools::declare_output(app, "-o", output);
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
     for (std::size_t k = 0; k < paths.size(); ++k) {
@@ -143,6 +148,7 @@ int main(int argc, char** argv) {
       }
     }
     if (into.empty()) {
+      kin::tools::check_outputs(paths);
       merge_tables(paths, output);
     } else {
       merge_folders(paths, into);

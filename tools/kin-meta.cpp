@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   app.add_option("-k,--keys", key_list, "Metadata keys (comma-separated), e.g. friction_coefficient,solid_fraction");
   app.add_flag("--mean", mean, "One row of the means over frames (and standard deviations) instead of one per frame");
   app.add_option("-o,--output", output, "Write the table to FILE instead of stdout")->capture_default_str();
+  kin::tools::declare_output(app, "-o", output);
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
     std::vector<std::string> keys = kin::tools::split_list(key_list);

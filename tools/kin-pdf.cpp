@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   app.add_flag("--fits", fits, "Add the normal and Laplace densities of the same mean and standard deviation");
   kin::tools::add_unit_options(app, units);
   kin::tools::add_verbosity(app, verbosity);
+  kin::tools::declare_stdout(app);
   return kin::tools::run(app, argc, argv, [&] {
     std::optional<std::pair<double, double>> fixed;
     if (!range.empty()) fixed = parse_range(range);

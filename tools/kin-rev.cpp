@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
   app.add_flag("--partial", partial, "With --cells exact: keep the strip at the upper edges as partial cells");
   kin::tools::add_diameter_option(app, diameter);
   kin::tools::add_verbosity(app, verbosity);
+  kin::tools::declare_stdout(app);
   return kin::tools::run(app, argc, argv, [&] {
     const auto thresholds = parse_numbers("--threshold", threshold_list);
     for (const double t : thresholds) {

@@ -15,6 +15,7 @@
 #include "common/cli.hpp"
 #include "kin/error.hpp"
 #include "kin/formats/format.hpp"
+#include "kin/formats/output_check.hpp"
 #include "kin/sim/plane_shear.hpp"
 #include "shear_output.hpp"
 
@@ -48,6 +49,29 @@ void refuse_to_overwrite(const std::string& checkpoint, const std::string& outpu
                                                  ": resume it with 'kin-shear --restart --checkpoint " + checkpoint +
                                                  " -o " + output + "', or remove " + checkpoint + " and " +
                                                  kin::tools::ShearOutput::frames_path(checkpoint) + " to start afresh");
+}
+
+// The trajectory, the checkpoint and the checkpoint's frames file are three files: one named as
+// another would be overwritten or removed by the run (and --restart reads the last two).
+void refuse_colliding_paths(const std::string& output, const std::string& checkpoint, bool restart) {
+  namespace fs = std::filesystem;
+  using kin::formats::Output;
+  if (!checkpoint.empty()) {
+    const std::string frames = kin::tools::ShearOutput::frames_path(checkpoint);
+    kin::formats::check_outputs(
+        {{output, "-o"}, {checkpoint, "--checkpoint"}, {frames, "the checkpoint's frames file"}}, {}, true);
+    if (restart) kin::formats::check_outputs({{output, "-o"}}, {checkpoint, frames}, true);
+  }
+  constexpr std::string_view kFrames = ".frames.xyz";
+  if (restart || !output.ends_with(kFrames)) return;
+  const std::string owner = output.substr(0, output.size() - kFrames.size());
+  std::error_code ec;
+  if (owner != checkpoint && fs::exists(owner, ec)) {
+    throw kin::UsageError("-o " + output + " is the frames file of the checkpoint " + owner +
+                          " (a run that did not finish): name another output, or resume that run with --restart "
+                          "--checkpoint " +
+                          owner);
+  }
 }
 
 }  // namespace
@@ -134,6 +158,7 @@ int main(int argc, char** argv) {
       throw CLI::ValidationError(
           "--output", "cannot tell the format of '" + output + "' from its extension (use .dump, .xyz or .h5)");
     }
+    refuse_colliding_paths(output, checkpoint, restart);
     std::optional<kin::tools::Checkpoint> saved;
     if (restart) {
       for (const CLI::Option* o : physics) {

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(kin::tools::positive());
   app.add_option("--report", report, "Write the outlier fractions and coincidences to FILE (TSV)");
+  kin::tools::declare_output(app, "--report", report);
   bool report_only = false;
   app.add_flag("--report-only", report_only,
                "Write the --report and no frames, reading only the columns it needs (a third of the CPU time of "

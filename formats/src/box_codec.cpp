@@ -1,5 +1,6 @@
 #include "box_codec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -28,6 +29,21 @@ void normalise_2d(Box& box) {
   box.xz = 0.0;
   box.yz = 0.0;
   box.periodic[2] = true;
+}
+
+void box_around_points(Frame& frame) {
+  Box& b = frame.box;
+  b = Box{};
+  b.periodic = {false, false, false};
+  const std::size_t n = frame.size();
+  for (int a = 0; a < 3; ++a) {
+    const std::string axis(1, "xyz"[a]);
+    if (!frame.has(axis)) continue;
+    const auto v = frame.real(axis);
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    b.lo[a] = n ? *lo : 0.0;
+    b.lengths[a] = n && *hi > *lo ? *hi - *lo : 1.0;
+  }
 }
 
 }  // namespace kin::formats

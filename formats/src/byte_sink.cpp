@@ -1,16 +1,12 @@
 #include "byte_sink.hpp"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 
 #include "kin/error.hpp"
-#include "temporaries.hpp"
 
 namespace kin::formats {
 
@@ -22,61 +18,9 @@ bool ends_with(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
 }
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  struct stat st {};
-  if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    if (S_ISDIR(st.st_mode)) throw Error(path_ + ": is a directory");
-    kind_ = S_ISFIFO(st.st_mode)   ? "a FIFO or pipe"
-            : S_ISCHR(st.st_mode)  ? "a character device"
-            : S_ISBLK(st.st_mode)  ? "a block device"
-            : S_ISSOCK(st.st_mode) ? "a socket"
-                                   : "not a regular file";
-    return;  // written straight through
-  }
-  struct stat link {};
-  if (::lstat(path_.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
-    // Replace the file the link points to; a dangling link is written through (creating it).
-    char* target = ::realpath(path_.c_str(), nullptr);
-    if (target == nullptr) {
-      kind_ = "a dangling symlink";
-      return;
-    }
-    path_ = target;
-    std::free(target);
-  }
-  const auto slash = path_.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "" : path_.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? path_ : path_.substr(slash + 1);
-  temp_ = dir;
-  temp_ += '.';
-  temp_ += base;
-  temp_ += ".tmp";
-  temp_ += std::to_string(::getpid());
-  register_temporary(temp_);
-}
-
-AtomicFile::~AtomicFile() {
-  if (temp_.empty()) return;
-  if (!committed_) ::unlink(temp_.c_str());
-  unregister_temporary(temp_);
-}
-
-void AtomicFile::commit() {
-  if (temp_.empty()) return;
-  if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
-    throw Error(path_ + ": cannot rename into place: " + std::strerror(errno));
-  }
-  committed_ = true;
-}
-
-FdSink::FdSink(const std::string& path, std::string name) : name_(std::move(name)) {
-  if (path == "-") {
-    fd_ = 1;
-  } else {
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw Error(name_ + ": cannot create: " + std::strerror(errno));
-    owned_ = true;
-  }
+FdSink::FdSink(const AtomicFile& file, std::string name) : name_(std::move(name)) {
+  fd_ = file.open_for_writing();
+  owned_ = file.descriptor() < 0;
   buf_.reserve(kFlushAt + (1 << 16));
 }
 
@@ -153,16 +97,15 @@ void GzipSink::finish() {
   inner_->finish();
 }
 
-TextOutput::TextOutput(const std::string& path) {
-  const std::string target = path == "-" ? "-" : (file_ = std::make_unique<AtomicFile>(path))->temp_path();
+TextOutput::TextOutput(const std::string& path) : file_(std::make_unique<AtomicFile>(path)) {
   const std::string name = path == "-" ? "stdout" : path;
-  sink_ = std::make_unique<FdSink>(target, name);
+  sink_ = std::make_unique<FdSink>(*file_, name);
   if (ends_with(path, ".gz")) sink_ = std::make_unique<GzipSink>(std::move(sink_), name);
 }
 
 void TextOutput::close() {
   sink_->finish();
-  if (file_) file_->commit();
+  file_->commit();
 }
 
 }  // namespace kin::formats

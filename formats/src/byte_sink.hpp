@@ -1,12 +1,13 @@
 #pragma once
-// Output: a buffered sink over a file descriptor or stdout, optionally gzip-compressed, and
-// the atomic file that makes a written file appear whole or not at all.
+// Output: a buffered sink over the file an AtomicFile names, optionally gzip-compressed.
 #include <zlib.h>
 
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "atomic_file.hpp"
 
 namespace kin::formats {
 
@@ -18,38 +19,11 @@ class ByteSink {
   virtual void finish() = 0;
 };
 
-// Where a written file goes. A regular file (or a new name) is written under a temporary name
-// in the same folder, registered for removal on a signal (remove_temporaries_on_signals), and
-// renamed into place by commit(); destroyed uncommitted, the temporary is removed. A symlink
-// is followed: its target is replaced and the link kept. Anything else that exists (a device,
-// a FIFO, the pipe of a shell's >(...)) is written straight through: renaming onto it would
-// replace it. For "-", stdout is written directly.
-class AtomicFile {
- public:
-  explicit AtomicFile(std::string path);
-  ~AtomicFile();
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-  // What to open for writing: the temporary, or the path itself when written through.
-  const std::string& temp_path() const { return temp_.empty() ? path_ : temp_; }
-  const std::string& path() const { return path_; }
-  // Whether the output is written straight through (not a regular file).
-  bool direct() const { return temp_.empty(); }
-  // What the path is when direct() ("a FIFO", "a character device", ...), for messages.
-  const std::string& kind() const { return kind_; }
-  void commit();
-
- private:
-  std::string path_;  // the regular file that commit() replaces (a symlink's target)
-  std::string temp_;
-  std::string kind_;
-  bool committed_ = false;
-};
-
 class FdSink : public ByteSink {
  public:
-  // Writes to the file at path ("-": stdout).
-  explicit FdSink(const std::string& path, std::string name);
+  // Writes to what `file` opens (its temporary, the path written through, or the descriptor
+  // it names); `name` is used in messages.
+  FdSink(const AtomicFile& file, std::string name);
   ~FdSink() override;
   FdSink(const FdSink&) = delete;
   FdSink& operator=(const FdSink&) = delete;
@@ -82,7 +56,7 @@ class GzipSink : public ByteSink {
   std::vector<char> out_;
 };
 
-// A text output (stdout or an atomic file, gzip'ed for ".gz") for the text writers.
+// A text output (an atomic file, "-" for stdout, gzip'ed for ".gz") for the text writers.
 class TextOutput {
  public:
   explicit TextOutput(const std::string& path);
@@ -90,7 +64,7 @@ class TextOutput {
   void close();
 
  private:
-  std::unique_ptr<AtomicFile> file_;  // null for stdout
+  std::unique_ptr<AtomicFile> file_;
   std::unique_ptr<ByteSink> sink_;
 };
 

@@ -1,6 +1,7 @@
 // H5MD writer (layout in h5md_layout.hpp): chunked, compressed, appended frame by frame, the
 // file written under a temporary name and renamed into place by close().
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -48,6 +49,7 @@ class H5mdWriter : public Writer {
     h5_ = Handle(h5::check(H5Fcreate(file_.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), path_,
                            "cannot create file"),
                  H5Fclose);
+    file_.carry_over_mode();
     Handle h5md = h5::create_group(h5_.get(), "h5md", path_);
     h5::write_attribute(h5md.get(), "version", std::vector<int>{1, 1});
     Handle author = h5::create_group(h5md.get(), "author", path_);
@@ -74,7 +76,8 @@ class H5mdWriter : public Writer {
 
   void close() override {
     if (frames_ == 0) throw Error(path_ + ": no frames to write");
-    h5::check_status(H5Fflush(h5_.get(), H5F_SCOPE_GLOBAL), path_, "cannot flush file");
+    errno = 0;
+    h5::check_write(H5Fflush(h5_.get(), H5F_SCOPE_GLOBAL), path_, "cannot write the file");
     group_.reset();
     observables_.reset();
     box_.reset();
@@ -84,7 +87,8 @@ class H5mdWriter : public Writer {
     le_series_.clear();
     elements_.clear();
     obs_.clear();
-    if (H5Fclose(h5_.get()) < 0) throw Error(path_ + ": cannot close file (disk full?)");
+    errno = 0;
+    h5::check_write(H5Fclose(h5_.get()), path_, "cannot close the file");
     h5_ = Handle();
     file_.commit();
   }

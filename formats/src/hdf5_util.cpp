@@ -1,5 +1,6 @@
 #include "hdf5_util.hpp"
 
+#include <cerrno>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -27,7 +28,21 @@ hsize_t product(const std::vector<hsize_t>& v) {
 
 }  // namespace
 
-void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+void silence_errors() {
+  // HDF5's exit handler closes the files still open, and one whose flush failed (a full disk)
+  // stays open: closing it again at exit dereferences freed state (SIGSEGV after the message).
+  // The process's end releases what the handler would. (A no-op once HDF5 is initialised.)
+  H5dont_atexit();
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
+void check_write(herr_t status, const std::string& where, const std::string& what) {
+  const int e = errno;
+  if (status >= 0) return;
+  // HDF5 says only that the write failed; the system's reason is in errno.
+  const bool system = e == ENOSPC || e == EDQUOT || e == EIO || e == EFBIG || e == EROFS;
+  throw Error(where + ": " + what + (system ? std::string(": ") + std::strerror(e) : std::string()));
+}
 
 hid_t check(hid_t id, const std::string& where, const std::string& what) {
   if (id < 0) throw Error(where + ": " + what);

@@ -40,6 +40,8 @@ class Handle {
 
 // Turns off HDF5's own error printing (errors become kin::Error with our context).
 void silence_errors();
+// check_status for writes: a failure's system reason (ENOSPC, EIO, ...) is named.
+void check_write(herr_t status, const std::string& where, const std::string& what);
 
 // Throws kin::Error "<where>: <what>" when id < 0 (or returns the id).
 hid_t check(hid_t id, const std::string& where, const std::string& what);

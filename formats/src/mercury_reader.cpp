@@ -260,6 +260,8 @@ class MercuryReader : public Reader {
 
 }  // namespace
 
+std::string mercury_restart_path(const std::string& data_path) { return restart_path(data_path).string(); }
+
 std::unique_ptr<Reader> make_mercury_reader(std::unique_ptr<LineReader> in) {
   return std::make_unique<MercuryReader>(std::move(in));
 }

@@ -14,13 +14,20 @@ namespace kin::formats {
 
 namespace {
 
-// A tool writes one or two files at once (kin-shear: the trajectory and its checkpoint); past
-// the table's size a temporary is simply not removed on a signal.
-std::array<std::atomic<char*>, 64> g_temporaries{};
+// The temporaries of the files being written: a chain of fixed tables, so that a VTK
+// collection's thousand pending pieces are all removed on a signal. Tables are added, never
+// freed: the handler walks them without locks.
+struct Table {
+  std::array<std::atomic<char*>, 256> slots{};
+  std::atomic<Table*> next = nullptr;
+};
+Table g_first;
 
 extern "C" void remove_and_reraise(int signal) {
-  for (auto& slot : g_temporaries) {
-    if (char* path = slot.load()) ::unlink(path);  // async-signal-safe
+  for (Table* t = &g_first; t != nullptr; t = t->next.load()) {
+    for (auto& slot : t->slots) {
+      if (char* path = slot.load()) ::unlink(path);  // async-signal-safe
+    }
   }
   ::signal(signal, SIG_DFL);
   ::raise(signal);
@@ -30,19 +37,27 @@ extern "C" void remove_and_reraise(int signal) {
 
 void register_temporary(const std::string& path) {
   char* copy = ::strdup(path.c_str());
-  for (auto& slot : g_temporaries) {
-    char* empty = nullptr;
-    if (slot.compare_exchange_strong(empty, copy)) return;
+  for (Table* t = &g_first;; t = t->next.load()) {
+    for (auto& slot : t->slots) {
+      char* empty = nullptr;
+      if (slot.compare_exchange_strong(empty, copy)) return;
+    }
+    if (t->next.load() == nullptr) {
+      Table* fresh = new Table;
+      Table* none = nullptr;
+      if (!t->next.compare_exchange_strong(none, fresh)) delete fresh;
+    }
   }
-  std::free(copy);
 }
 
 void unregister_temporary(const std::string& path) {
-  for (auto& slot : g_temporaries) {
-    char* p = slot.load();
-    if (p != nullptr && path == p && slot.compare_exchange_strong(p, nullptr)) {
-      std::free(p);
-      return;
+  for (Table* t = &g_first; t != nullptr; t = t->next.load()) {
+    for (auto& slot : t->slots) {
+      char* p = slot.load();
+      if (p != nullptr && path == p && slot.compare_exchange_strong(p, nullptr)) {
+        std::free(p);
+        return;
+      }
     }
   }
 }

@@ -25,7 +25,7 @@ void TextFile::close() { impl_->out.close(); }
 
 void write_file_atomically(const std::string& path, std::string_view bytes) {
   AtomicFile file(path);
-  FdSink sink(file.temp_path(), path);
+  FdSink sink(file, path);
   sink.write(bytes);
   sink.finish();
   file.commit();
@@ -42,7 +42,10 @@ void remove_stale_temporaries(const std::string& path) {
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
     if (name.compare(0, prefix.size(), prefix) != 0) continue;
-    const auto pid = parse_int(std::string_view(name).substr(prefix.size()));
+    // ".NAME.tmpPID", or ".NAME.tmpPID.K" for the K-th file of one output (VTK pieces).
+    std::string_view rest = std::string_view(name).substr(prefix.size());
+    rest = rest.substr(0, rest.find('.'));
+    const auto pid = parse_int(rest);
     // A process that is still running (or that we may not signal) keeps its file.
     if (!pid || *pid <= 0 || ::kill(static_cast<pid_t>(*pid), 0) == 0 || errno != ESRCH) continue;
     fs::remove(entry.path(), ec);

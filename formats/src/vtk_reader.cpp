@@ -90,6 +90,8 @@ std::optional<std::int64_t> step_of_name(const std::string& path) {
 }
 
 std::string read_file(const std::string& path, const std::string& referrer) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Error(referrer + ": " + path + " is a directory, not a VTK file");
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw Error(referrer + ": cannot open " + path + ": " + std::strerror(errno));
   const auto size = in.tellg();
@@ -208,6 +210,7 @@ class VtkReader : public Reader {
     const Entry& e = series_[index_];
     const auto doc = index_ == 0 && first_ ? std::move(first_) : load(e.path, path_);
     z_components_.clear();
+    reading_.clear();  // what an error left
     read_dataset(*doc, e.path, frame);
     // What kin writes as field data (others' writers too: TimeValue is VTK's own name).
     const auto time = frame.meta.number("TimeValue"), step = frame.meta.number("step");
@@ -249,18 +252,32 @@ class VtkReader : public Reader {
     if (type == "PPolyData" || type == "PUnstructuredGrid") {
       const auto grid = doc.root.child(type.c_str());
       const fs::path dir = fs::path(path).parent_path();
+      // A piece that names a parallel file being read (itself, or one that names it) would
+      // recurse until the stack overflows.
+      std::error_code ec;
+      reading_.push_back(fs::weakly_canonical(path, ec).string());
       Frame piece;
       bool first = true;
       for (const auto& p : grid.children("Piece")) {
         const std::string source = p.attribute("Source").as_string("");
         if (source.empty()) throw Error(path + ": a Piece names no Source");
         const std::string piece_path = (dir / source).string();
+        if (std::find(reading_.begin(), reading_.end(), fs::weakly_canonical(piece_path, ec).string()) !=
+            reading_.end()) {
+          throw Error(path + ": its piece " + printable(source) +
+                      " leads back to a file being read (a loop of pieces)");
+        }
         read_dataset(*load(piece_path, path), piece_path, piece);
         append(frame, piece, first, path, piece_path);
         first = false;
       }
+      reading_.pop_back();
       if (first) throw Error(path + ": no pieces");
       return;
+    }
+    if (type == "Collection") {
+      throw Error(path + ": a .pvd collection named by another file (" + path_ +
+                  "): kin reads collections of data files, not collections of collections");
     }
     if (type != "PolyData" && type != "UnstructuredGrid") {
       throw Error(path + ": a VTK file of type '" + printable(type) +
@@ -412,15 +429,8 @@ class VtkReader : public Reader {
     if (box) {
       frame.box = *box;
     } else {
-      Box& b = frame.box;
-      b.periodic = {false, false, false};
-      for (int a = 0; a < 3; ++a) {
-        const auto v = frame.real(std::string(1, "xyz"[a]));
-        const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-        b.lo[a] = n ? *lo : 0.0;
-        b.lengths[a] = n && *hi > *lo ? *hi - *lo : 1.0;
-      }
-      note("no box (no _boundingBox file beside the data): a non-periodic box around the points, positions as written");
+      box_around_points(frame);
+      note(std::string("no box (no _boundingBox file beside the data): ") + kBoxAroundPoints);
     }
     if (!frame.has("id")) {
       auto id = frame.add_integer("id");
@@ -474,16 +484,16 @@ class VtkReader : public Reader {
   // LIGGGHTS's and LAMMPS's box file beside a data file: <stem>_boundingBox.vtr (a rectilinear
   // grid of the box's bounds) or .vtu (the hexahedron of a triclinic box's corners).
   std::optional<Box> bounding_box_file(const std::string& path) const {
-    const fs::path p(path);
-    for (const char* ext : {".vtr", ".vtu"}) {
-      const fs::path candidate = p.parent_path() / (p.stem().string() + "_boundingBox" + ext);
+    for (const auto& name : vtk_box_file_names(path)) {
+      const fs::path candidate(name);
+      const std::string ext = candidate.extension().string();
       std::error_code ec;
       if (!fs::exists(candidate, ec)) continue;
       const std::string where = candidate.string();
       Document doc;
       parse(read_file(where, path), where, doc);
       Box b;
-      if (std::string(ext) == ".vtr") {
+      if (ext == ".vtr") {
         const auto piece = doc.root.child("RectilinearGrid").child("Piece");
         const auto coords = piece.child("Coordinates");
         int a = 0;
@@ -538,10 +548,19 @@ class VtkReader : public Reader {
   int decided_ = 0, said_dim_ = 0;
   bool float32_positions_ = false;
   std::vector<std::string> z_components_;  // the columns of vectors' z components
+  std::vector<std::string> reading_;       // the parallel files being read, outermost first
   std::vector<std::string> notes_, warnings_;
 };
 
 }  // namespace
+
+std::vector<std::string> vtk_box_file_names(const std::string& data_path) {
+  const fs::path p(data_path);
+  std::vector<std::string> out;
+  for (const char* ext : {".vtr", ".vtu"})
+    out.push_back((p.parent_path() / (p.stem().string() + "_boundingBox" + ext)).string());
+  return out;
+}
 
 std::unique_ptr<Reader> make_vtk_reader(std::string bytes, const std::string& name) {
   return std::make_unique<VtkReader>(std::move(bytes), name);

@@ -61,7 +61,7 @@ std::string file_open(const char* type) {
 
 void write_whole(const std::string& path, const std::string& text) {
   AtomicFile file(path);
-  FdSink sink(file.temp_path(), path);
+  FdSink sink(file, path);
   sink.write(text);
   sink.finish();
   file.commit();
@@ -193,6 +193,9 @@ std::string data_file(const Frame& f, bool polydata) {
   return out;
 }
 
+// Every file of the output (data files, box files, the collection) is written to a temporary
+// and renamed into place only by close(): a run that fails at frame 9 of 10, or a second frame
+// for a .vtp, leaves the files of an earlier output as they were.
 class VtkWriter : public Writer {
  public:
   explicit VtkWriter(const std::string& path) : path_(path) {
@@ -201,19 +204,15 @@ class VtkWriter : public Writer {
     if (ext != ".vtp" && ext != ".vtu" && ext != ".pvd") {
       throw Error(path + ": kin writes VTK as .vtp or .vtu (one frame) or a .pvd collection (a file a frame)");
     }
+    if (own_descriptor(path) >= 0) throw Error(path + ": VTK files are written to files of their own name");
     collection_ = ext == ".pvd";
     polydata_ = ext != ".vtu";
-  }
-  ~VtkWriter() override {
-    if (closed_) return;
-    std::error_code ec;
-    for (const auto& f : written_) fs::remove(f, ec);  // a series that did not finish leaves nothing
   }
 
   void write(const Frame& f) override {
     if (!collection_ && frames_ > 0) {
       throw Error(path_ + ": a ." + std::string(polydata_ ? "vtp" : "vtu") +
-                  " file holds one frame: write a .pvd collection, or pick a frame with --frames");
+                  " file holds one frame: write a .pvd collection, or pick one frame (--frames K)");
     }
     const fs::path p(path_);
     std::string data_path = path_;
@@ -222,13 +221,13 @@ class VtkWriter : public Writer {
       std::snprintf(index, sizeof index, "_%06lld.vtp", static_cast<long long>(frames_));
       data_path = (p.parent_path() / (p.stem().string() + index)).string();
     }
-    write_whole(data_path, data_file(f, polydata_));
-    written_.push_back(data_path);
+    stage(data_path, data_file(f, polydata_));
     const auto [ext, box] = box_file(f.box);
     const fs::path d(data_path);
-    const std::string box_path = (d.parent_path() / (d.stem().string() + "_boundingBox" + ext)).string();
-    write_whole(box_path, box);
-    written_.push_back(box_path);
+    const std::string box_stem = (d.parent_path() / (d.stem().string() + "_boundingBox")).string();
+    stage(box_stem + ext, box);
+    // A box file of the other kind left by an earlier output would be read instead of this one.
+    stale_.push_back(box_stem + (ext == ".vtr" ? ".vtu" : ".vtr"));
     if (collection_) {
       const double t = std::isnan(f.time) ? static_cast<double>(f.step) : f.time;
       collection_text_ += "    <DataSet timestep=\"" + format_number(t) + "\" part=\"0\" file=\"" +
@@ -239,17 +238,29 @@ class VtkWriter : public Writer {
 
   void close() override {
     if (collection_) {
-      write_whole(path_, std::string(kHeader) + "<VTKFile type=\"Collection\" version=\"1.0\">\n  <Collection>\n" +
-                             collection_text_ + "  </Collection>\n</VTKFile>\n");
+      stage(path_, std::string(kHeader) + "<VTKFile type=\"Collection\" version=\"1.0\">\n  <Collection>\n" +
+                       collection_text_ + "  </Collection>\n</VTKFile>\n");
     }
-    closed_ = true;
+    for (auto& file : pending_) file->commit();  // the collection last: it names the others
+    std::error_code ec;
+    for (const auto& path : stale_) fs::remove(path, ec);
+    pending_.clear();
   }
 
  private:
+  void stage(const std::string& path, const std::string& text) {
+    auto file = std::make_unique<AtomicFile>(path);
+    FdSink sink(*file, path);
+    sink.write(text);
+    sink.finish();
+    pending_.push_back(std::move(file));
+  }
+
   std::string path_;
-  bool collection_ = false, polydata_ = true, closed_ = false;
+  bool collection_ = false, polydata_ = true;
   std::int64_t frames_ = 0;
-  std::vector<std::string> written_;
+  std::vector<std::unique_ptr<AtomicFile>> pending_;  // removed unless close() renames them
+  std::vector<std::string> stale_;
   std::string collection_text_;
 };
 

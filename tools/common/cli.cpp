@@ -54,6 +54,9 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) 
   } catch (const CLI::Error& e) {
     error(e.what());
     status = kExitUsage;
+  } catch (const kin::UsageError& e) {
+    error(e.what());
+    status = kExitUsage;
   } catch (const kin::Error& e) {
     error(e.what());
     status = kExitData;

@@ -11,6 +11,7 @@
 
 #include "kin/affine.hpp"
 #include "kin/error.hpp"
+#include "kin/formats/series.hpp"
 #include "kin/grains.hpp"
 #include "kin/number_format.hpp"
 
@@ -50,73 +51,10 @@ void add_dimension_option(CLI::App& app, int& dim) {
       ->check(CLI::IsMember({2, 3}));
 }
 
-namespace {
-
-// Inputs that are one numbered series (dump.200.txt, dump.1000.txt: the same name but for the
-// last run of digits) in the order of their numbers; any others as given.
-std::vector<std::string> in_series_order(std::vector<std::string> paths) {
-  if (paths.size() < 2) return paths;
-  struct Part {
-    std::string before, after;
-    std::int64_t number;
-  };
-  std::vector<Part> parts;
-  for (const auto& p : paths) {
-    const auto slash = p.find_last_of('/');
-    std::size_t end = p.size();
-    while (end > (slash == std::string::npos ? 0 : slash + 1) &&
-           !std::isdigit(static_cast<unsigned char>(p[end - 1]))) {
-      --end;
-    }
-    std::size_t start = end;
-    while (start > 0 && std::isdigit(static_cast<unsigned char>(p[start - 1]))) --start;
-    const auto number =
-        end - start > 0 && end - start <= 18 ? parse_int(std::string_view(p).substr(start, end - start)) : std::nullopt;
-    if (!number) return paths;
-    parts.push_back({p.substr(0, start), p.substr(end), *number});
-    if (parts.back().before != parts.front().before || parts.back().after != parts.front().after) return paths;
-  }
-  std::vector<std::size_t> order(paths.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return parts[a].number < parts[b].number; });
-  std::vector<std::string> sorted;
-  for (const auto k : order) sorted.push_back(paths[k]);
-  return sorted;
-}
-
-// LIGGGHTS writes a box file beside each VTK data file (dump_1000.vtu and
-// dump_1000_boundingBox.vtu), so that `dump_*.vtu` names both: the box files of data files
-// among the inputs are the data's box (the VTK reader reads them so), not frames of their own.
-std::vector<std::string> without_box_files(const std::vector<std::string>& paths, std::size_t& dropped) {
-  constexpr std::string_view kSuffix = "_boundingBox";
-  auto stem = [](const std::string& p) {
-    const auto dot = p.find_last_of('.');
-    const auto slash = p.find_last_of('/');
-    return dot == std::string::npos || (slash != std::string::npos && dot < slash) ? p : p.substr(0, dot);
-  };
-  std::vector<std::string> stems;
-  for (const auto& p : paths) stems.push_back(stem(p));
-  std::vector<std::string> kept;
-  dropped = 0;
-  for (std::size_t k = 0; k < paths.size(); ++k) {
-    const std::string& s = stems[k];
-    const bool box = s.size() > kSuffix.size() && s.compare(s.size() - kSuffix.size(), kSuffix.size(), kSuffix) == 0 &&
-                     std::find(stems.begin(), stems.end(), s.substr(0, s.size() - kSuffix.size())) != stems.end();
-    if (box) {
-      ++dropped;
-    } else {
-      kept.push_back(paths[k]);
-    }
-  }
-  return kept;
-}
-
-}  // namespace
-
 FrameSource::FrameSource(const CLI::App& app, const FrameInput& input) : app_(app), input_(input) {
+  check_outputs(input.paths);
   std::size_t dropped = 0;
-  paths_ = in_series_order(without_box_files(input.paths, dropped));
+  paths_ = formats::in_series_order(formats::without_box_files(input.paths, dropped));
   if (dropped > 0) {
     info(std::to_string(dropped) +
          " of the inputs (*_boundingBox.*) are the boxes of the VTK files beside them, not "
@@ -216,6 +154,8 @@ template <class Fn>
 void in_context(const std::string& where, Fn&& fn) {
   try {
     fn();
+  } catch (const UsageError& e) {
+    throw UsageError(where + ": " + e.what());
   } catch (const Error& e) {
     throw Error(where + ": " + e.what());
   } catch (const std::bad_alloc&) {
@@ -237,6 +177,7 @@ void add_frame_output(CLI::App& app, FrameOutput& output) {
   app.add_option("-o,--output", output.path,
                  "Where the frames go: '-' (stdout, extended XYZ, the default) or a file whose extension "
                  "names the format");
+  declare_output(app, "-o", output.path);
 }
 
 namespace {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/cli.hpp"
+#include "common/outputs.hpp"
 #include "kin/formats/format.hpp"
 
 namespace kin::tools {

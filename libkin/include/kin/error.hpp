@@ -13,6 +13,13 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
 
+// The request is wrong, not the data (an output that is one of the inputs, a grid no memory
+// holds): a tool exits 2 for it, as for a bad option.
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
 // Bytes of an input quoted in a message, made printable: control bytes (a NUL would cut the
 // message short) become \xNN.
 inline std::string printable(std::string_view bytes) {
