@@ -104,6 +104,11 @@ class H5mdReader : public Reader {
     read_box(frame);
     read_particles(frame);
     check_positions(frame);
+    if (!has_edges_) {
+      // A unit box would put every grain in one cell and wrap them as if periodic.
+      box_around_points(frame);
+      if (notes_.empty()) notes_.push_back(std::string("no box/edges in the file: ") + kBoxAroundPoints);
+    }
     read_observables(frame);
     if (dim_ == 2) normalise_2d(frame.box);
     ++frame_;
@@ -179,6 +184,7 @@ class H5mdReader : public Reader {
     if (boundary.size() != static_cast<std::size_t>(dim_))
       throw Error(where_ + ": box boundary needs " + std::to_string(dim_) + " entries");
     for (int a = 0; a < dim_; ++a) periodic_[a] = boundary[a] == "periodic";
+    has_edges_ = h5::exists(box_.get(), "edges");
     for (const char* n : {"edges", "offset"}) {
       if (h5::exists(box_.get(), n)) add_source(box_.get(), n, box_sources_, false);
     }
@@ -318,6 +324,12 @@ class H5mdReader : public Reader {
       const auto row = row_for(s);
       if (!row) break;
       ids.resize(width(s));
+      // Ids for fewer particles than positions would silently drop the rest (the absent ones
+      // are marked by -1 in a row as wide as the positions').
+      if (ids.size() != n) {
+        throw Error(where_ + ": id holds " + std::to_string(ids.size()) + " particles a frame, " + clock_->name + " " +
+                    std::to_string(n));
+      }
       h5::read_row(s.value.get(), *row, Kind::Integer, ids.size(), ids.data(), where_);
       // Absent particles (a count that changes) fill the end of the row with id -1; a -1
       // before a present particle would drop that particle.
@@ -439,10 +451,15 @@ class H5mdReader : public Reader {
   std::array<double, 9> edges_{1, 0, 0, 0, 1, 0, 0, 0, 1};
   std::array<bool, 3> periodic_{true, true, true};
   int dim_ = 3;
+  bool has_edges_ = false;
   hsize_t frames_ = 0;
   hsize_t frame_ = 0;
   std::vector<double> buf_;
   std::vector<std::int64_t> ibuf_;
+  std::vector<std::string> notes_;
+
+ public:
+  const std::vector<std::string>& notes() const override { return notes_; }
 };
 
 Handle open_file(const std::string& path, hid_t fapl, const std::string& name) {

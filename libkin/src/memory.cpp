@@ -1,5 +1,6 @@
 #include "kin/memory.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -26,12 +27,29 @@ std::string readable_bytes(double bytes) {
   return buf;
 }
 
-void require_memory(double bytes, const std::string& what) {
-  const double have = static_cast<double>(physical_memory());
-  if (!(bytes <= have)) {
-    throw Error(what + " needs " + (bytes < 1e30 ? readable_bytes(bytes) : std::string("over 10^30 bytes")) +
-                ", more than this machine's " + readable_bytes(have) + " of memory");
+std::size_t memory_limit() {
+  std::size_t limit = physical_memory();
+  for (const int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+    struct rlimit r {};
+    if (::getrlimit(resource, &r) == 0 && r.rlim_cur != RLIM_INFINITY && r.rlim_cur < limit) {
+      limit = static_cast<std::size_t>(r.rlim_cur);
+    }
   }
+  return limit;
+}
+
+std::optional<std::string> memory_shortfall(double bytes, const std::string& what) {
+  const std::size_t physical = physical_memory(), limit = memory_limit();
+  if (bytes <= static_cast<double>(limit)) return std::nullopt;
+  const std::string have = limit < physical
+                               ? "the " + readable_bytes(static_cast<double>(limit)) + " this process may have (ulimit)"
+                               : "this machine's " + readable_bytes(static_cast<double>(physical)) + " of memory";
+  return what + " needs " + (bytes < 1e30 ? readable_bytes(bytes) : std::string("over 10^30 bytes")) + ", more than " +
+         have;
+}
+
+void require_memory(double bytes, const std::string& what) {
+  if (const auto message = memory_shortfall(bytes, what)) throw Error(*message);
 }
 
 }  // namespace kin

@@ -1,12 +1,16 @@
 #include "kin/rev.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "kin/error.hpp"
+#include "kin/memory.hpp"
 #include "kin/number_format.hpp"
 
 namespace kin {
@@ -142,68 +146,86 @@ void RevAccumulator::add(const Box& box, int dim, std::span<const double> x, std
   constexpr auto kOut = std::numeric_limits<std::uint32_t>::max();
   const auto widths = static_cast<std::int64_t>(curve_.widths.size());
   std::vector<std::array<Axis, 3>> grid(curve_.widths.size());
+  double most_cells = 0.0;
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const double w = curve_.widths[k];
+    // Counted in double first: a width of 1e-20 makes more cells along an edge than a size_t
+    // holds, and the cast would wrap to a small (or zero) count.
     double cells = 1.0;
-    for (int a = 0; a < dim; ++a) {
-      grid[k][a] = lay_cells(box.length(a), w, options_);
-      cells *= static_cast<double>(grid[k][a].count);
-    }
+    for (int a = 0; a < dim; ++a) cells *= std::max(1.0, std::ceil(box.length(a) / w));
     if (!(cells < static_cast<double>(kOut))) {
-      throw Error("cell width " + format_number(w) + " is too small for the box: over 2^32 cells");
+      throw UsageError("cell width " + format_number(w) + " is too small for the box (" + format_number(cells) +
+                       " cells, over 2^32)");
     }
+    for (int a = 0; a < dim; ++a) grid[k][a] = lay_cells(box.length(a), w, options_);
+    most_cells = std::max(most_cells, cells);
+  }
+  // Each thread holds the cells of one width at a time.
+  const double cell_bytes = most_cells * static_cast<double>(sizeof(CellSums) * omp_get_max_threads());
+  if (auto message = memory_shortfall(
+          cell_bytes,
+          "REV cells of side " + format_number(*std::min_element(curve_.widths.begin(), curve_.widths.end())))) {
+    throw UsageError(*message + " (one width's cells a thread)");
   }
   const double ddof = options_.ddof;
+  // Memory that runs out anyway (another process took it) must not leave the parallel region
+  // as an exception: that ends the process.
+  std::atomic<bool> out_of_memory = false;
 #pragma omp parallel
   {
     std::vector<CellSums> cell;
     std::vector<std::uint32_t> cell_of;
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t k = 0; k < widths; ++k) {
-      const auto& axes = grid[static_cast<std::size_t>(k)];
-      const std::size_t na = axes[0].count, nb = axes[1].count, nc = dim == 3 ? axes[2].count : 1;
-      cell.assign(na * nb * nc, CellSums{});
-      // The cells first, in a loop of their own: a tenth fewer instructions.
-      cell_of.resize(m);
-      for (std::size_t i = 0; i < m; ++i) {
-        std::size_t index = 0, stride = 1;
-        bool inside = true;
-        for (int a = 0; a < dim; ++a) {
-          const double s = s_[a][i];
-          inside = inside && s < axes[a].end;
-          index += stride * std::min(static_cast<std::size_t>(s * axes[a].inverse_side), axes[a].count - 1);
-          stride *= axes[a].count;
+      try {
+        const auto& axes = grid[static_cast<std::size_t>(k)];
+        const std::size_t na = axes[0].count, nb = axes[1].count, nc = dim == 3 ? axes[2].count : 1;
+        cell.assign(na * nb * nc, CellSums{});
+        // The cells first, in a loop of their own: a tenth fewer instructions.
+        cell_of.resize(m);
+        for (std::size_t i = 0; i < m; ++i) {
+          std::size_t index = 0, stride = 1;
+          bool inside = true;
+          for (int a = 0; a < dim; ++a) {
+            const double s = s_[a][i];
+            inside = inside && s < axes[a].end;
+            index += stride * std::min(static_cast<std::size_t>(s * axes[a].inverse_side), axes[a].count - 1);
+            stride *= axes[a].count;
+          }
+          cell_of[i] = inside ? static_cast<std::uint32_t>(index) : kOut;
         }
-        cell_of[i] = inside ? static_cast<std::uint32_t>(index) : kOut;
+        for (std::size_t i = 0; i < m; ++i) {
+          if (cell_of[i] == kOut) continue;
+          CellSums& e = cell[cell_of[i]];
+          e.shift = e.count == 0 ? v_[i] : e.shift;
+          const double d = v_[i] - e.shift;
+          e.sum += d;
+          e.squares += d * d;
+          ++e.count;
+        }
+        double sigma_sum = 0.0;
+        std::int64_t used = 0;
+        for (const CellSums& e : cell) {
+          if (e.count < 2) continue;
+          const double count = static_cast<double>(e.count);
+          const double spread = std::max(0.0, e.squares - e.sum * e.sum / count);
+          sigma_sum += std::sqrt(spread / (count - ddof));
+          ++used;
+        }
+        const auto kk = static_cast<std::size_t>(k);
+        curve_.sigma_sum[kk] += sigma_sum;
+        curve_.cells[kk] += used;
+        // Running means over the frames (a box whose height changes has tiled sides that do).
+        const double f = static_cast<double>(curve_.frames);
+        curve_.cell_x[kk] += (axes[0].side - curve_.cell_x[kk]) / f;
+        curve_.cell_y[kk] += (axes[1].side - curve_.cell_y[kk]) / f;
+        curve_.cell_z[kk] += ((dim == 3 ? axes[2].side : 0.0) - curve_.cell_z[kk]) / f;
+      } catch (const std::bad_alloc&) {
+        out_of_memory = true;
       }
-      for (std::size_t i = 0; i < m; ++i) {
-        if (cell_of[i] == kOut) continue;
-        CellSums& e = cell[cell_of[i]];
-        e.shift = e.count == 0 ? v_[i] : e.shift;
-        const double d = v_[i] - e.shift;
-        e.sum += d;
-        e.squares += d * d;
-        ++e.count;
-      }
-      double sigma_sum = 0.0;
-      std::int64_t used = 0;
-      for (const CellSums& e : cell) {
-        if (e.count < 2) continue;
-        const double count = static_cast<double>(e.count);
-        const double spread = std::max(0.0, e.squares - e.sum * e.sum / count);
-        sigma_sum += std::sqrt(spread / (count - ddof));
-        ++used;
-      }
-      const auto kk = static_cast<std::size_t>(k);
-      curve_.sigma_sum[kk] += sigma_sum;
-      curve_.cells[kk] += used;
-      // Running means over the frames (a box whose height changes has tiled sides that do).
-      const double f = static_cast<double>(curve_.frames);
-      curve_.cell_x[kk] += (axes[0].side - curve_.cell_x[kk]) / f;
-      curve_.cell_y[kk] += (axes[1].side - curve_.cell_y[kk]) / f;
-      curve_.cell_z[kk] += ((dim == 3 ? axes[2].side : 0.0) - curve_.cell_z[kk]) / f;
     }
   }
+  if (out_of_memory) throw Error("out of memory for the REV cells of " + std::to_string(widths) + " widths");
 }
 
 std::optional<double> rev_size(const std::vector<double>& widths, const std::vector<double>& mean_sigma,

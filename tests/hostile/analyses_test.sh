@@ -32,8 +32,11 @@ expect_stderr_has "na.xyz: frame 0: a correlation map of 120799 x 169553 cells f
 
 # 15. Errors name the file, and the frame or line.
 awk 'NR == 10 || NR == 11 { $2 = 1e6 } { print }' s.dump > widebox.dump
-expect_status 1 "$TOOLS/kin-rev" -c vx --widths 2 --diameter 1 widebox.dump
-expect_stderr "kin-rev: error: widebox.dump: frame 0: cell width 2 is too small for the box: over 2^32 cells"
+expect_status 2 "$TOOLS/kin-rev" -c vx --widths 2 --diameter 1 widebox.dump
+expect_stderr "kin-rev: error: widebox.dump: frame 0: cell width 2 is too small for the box (2.5e+11 cells, over 2^32)"
+# Issue 22, item 8: cell counts past what a size_t holds, and cells past a ulimit, refused.
+expect_status 2 "$TOOLS/kin-rev" -c vx --widths 1e-20 --frames 0 s.dump
+expect_stderr "kin-rev: error: s.dump: frame 0: cell width 1e-20 is too small for the box (1.44e+42 cells, over 2^32)"
 "$TOOLS/kin-rev" -q -c eps_s --widths 2:4:1 g.xyz > a.tsv
 "$TOOLS/kin-rev" -q -c eps_s --widths 2:5:1 g.xyz > b.tsv
 expect_status 1 "$TOOLS/kin-merge" a.tsv b.tsv
@@ -52,7 +55,9 @@ expect_stderr "kin-convert: error: s.xyz: frame 0: no column 'nosuch' in the fra
 # (Not under AddressSanitizer, whose shadow memory alone is past any such limit.)
 if [ -z "${ASAN_OPTIONS:-}" ]; then
   expect_status 1 bash -c "ulimit -v 120000; exec \"$TOOLS/kin-corr\" -q -c dvy --max 20 --step 0.0002 na.xyz"
-  expect_stderr "kin-corr: error: na.xyz: frame 0: out of memory"
+  expect_stderr "kin-corr: error: na.xyz: frame 0: the correlation of 200 grains at 100001 separations needs 160 MB, more than the 123 MB this process may have (ulimit)"
+  expect_status 2 bash -c "ulimit -v 400000; exec \"$TOOLS/kin-rev\" -q -c vx --widths 1e-3 --frames 0 s.dump"
+  expect_stderr_has "kin-rev: error: s.dump: frame 0: REV cells of side 0.001 needs"
 fi
 
 # 17. A run that fails leaves no output: nothing on stdout, no file.

@@ -88,4 +88,28 @@ with tempfile.TemporaryDirectory() as tmp:
                  "kin-convert: error: ids.h5: frame 0: particle 5 has id -1, which marks an absent particle, "
                  "among present ones")
 
+    # Issue 22, item 10: ids for 150 particles a frame beside positions for 200.
+    shutil.copy("good.h5", "narrow.h5")
+    with h5py.File("narrow.h5", "r+") as f:
+        ids = f["particles/all/id/value"][:, :150]
+        del f["particles/all/id/value"]
+        f["particles/all/id"].create_dataset("value", data=ids)
+    expect_error(run("kin-convert", "narrow.h5", "-"),
+                 "kin-convert: error: narrow.h5: id holds 150 particles a frame, position 200")
+
+    # Item 11: no box/edges: a non-periodic box around the points, with a note, not a unit box.
+    shutil.copy("good.h5", "noedges.h5")
+    with h5py.File("noedges.h5", "r+") as f:
+        del f["particles/all/box/edges"]
+        x = f["particles/all/position/value"][0, :, 0]
+    result = run("kin-convert", "--frames", "0", "noedges.h5", "-")
+    check(result.returncode == 0, f"noedges.h5: {result.stderr}")
+    check("noedges.h5: no box/edges in the file: a non-periodic box around the points" in result.stderr,
+          f"noedges.h5 said: {result.stderr}")
+    header = result.stdout.split("\n")[1]
+    check('pbc="F F ' in header, f"noedges.h5 is periodic: {header}")
+    lattice = header.split('Lattice="')[1].split('"')[0].split()
+    check(float(lattice[0]) == float(x.max() - x.min()), f"noedges.h5: box length {lattice[0]}, points span "
+          f"{x.max() - x.min()}")
+
 finish()
