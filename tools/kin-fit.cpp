@@ -7,6 +7,7 @@
 #include "common/frames.hpp"
 #include "common/table.hpp"
 #include "kin/error.hpp"
+#include "kin/number_format.hpp"
 #include "kin/power_law.hpp"
 
 int main(int argc, char** argv) {
@@ -40,6 +41,12 @@ int main(int argc, char** argv) {
       const auto es = weighted ? kin::tools::column_values(frame, error_name) : std::vector<double>(frame.size(), 0.0);
       for (std::size_t i = 0; i < frame.size(); ++i) {
         if (std::isnan(xs[i]) || std::isnan(ys[i]) || std::isnan(es[i])) continue;
+        // Named by the row, which the fit's own count of points (NaN rows left out) is not.
+        if (!(xs[i] > 0.0) || !(ys[i] > 0.0) || !std::isfinite(xs[i]) || !std::isfinite(ys[i])) {
+          throw kin::Error("row " + std::to_string(i + 1) + ": (" + xname + ", " + yname + ") = (" +
+                           kin::format_number(xs[i]) + ", " + kin::format_number(ys[i]) +
+                           "): a power law needs positive, finite x and y");
+        }
         x.push_back(xs[i]);
         y.push_back(ys[i]);
         e.push_back(es[i]);

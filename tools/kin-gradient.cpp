@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   return kin::tools::run(app, argc, argv, [&] {
     std::vector<kin::VelocityGradient> gradients;  // one per thread (each keeps its buffers)
     for (int t = 0; t < kin::tools::filter_threads(); ++t) gradients.emplace_back(options);
-    std::atomic<std::size_t> grains = 0, too_few = 0, singular = 0;
+    std::atomic<std::size_t> grains = 0, too_few = 0, singular = 0, nan_velocities = 0;
     kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) {
       kin::tools::resolve_shear_rate(frame, gdot, false);
       auto& gradient = gradients[static_cast<std::size_t>(kin::tools::filter_thread())];
@@ -47,9 +47,11 @@ int main(int argc, char** argv) {
       grains += counts.grains;
       too_few += counts.too_few_neighbours;
       singular += counts.near_singular;
+      nan_velocities += counts.nan_velocities;
     });
     kin::tools::info("grains " + std::to_string(grains) + ", NaN: " + std::to_string(too_few) +
-                     " with too few neighbours, " + std::to_string(singular) + " near singular");
+                     " with too few neighbours, " + std::to_string(singular) + " near singular" +
+                     (nan_velocities > 0 ? ", " + std::to_string(nan_velocities) + " from NaN velocities" : ""));
     return 0;
   });
 }

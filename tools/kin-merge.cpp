@@ -141,12 +141,8 @@ int main(int argc, char** argv) {
   kin::tools::declare_output(app, "-o", output);
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
-    for (std::size_t k = 0; k < paths.size(); ++k) {
-      for (std::size_t j = 0; j < k; ++j) {
-        // The same part twice would count its frames twice.
-        if (paths[j] == paths[k]) throw CLI::ValidationError("tables", "'" + paths[k] + "' is given twice");
-      }
-    }
+    // The same part twice (by device and inode: ./p1.tsv, a link) would count its frames twice.
+    kin::formats::check_inputs_distinct(paths);
     if (into.empty()) {
       kin::tools::check_outputs(paths);
       merge_tables(paths, output);

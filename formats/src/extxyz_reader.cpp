@@ -141,7 +141,9 @@ class ExtXyzReader : public Reader {
         frame.dim = value == "2" ? 2 : 3;
         said_dim_ = frame.dim;
       } else if (key == "shear_rate") {
-        frame.box.set_shear(numbers(key, value, 1)[0]);
+        const double rate = numbers(key, value, 1)[0];
+        if (!std::isfinite(rate)) in_->fail("shear_rate=" + printable(value) + " is not a finite number");
+        frame.box.set_shear(rate);
       } else {
         frame.meta.set(key, value);
       }
@@ -218,6 +220,7 @@ class ExtXyzReader : public Reader {
 }  // namespace
 
 std::unique_ptr<Reader> make_extxyz_reader(std::unique_ptr<LineReader> in) {
+  in->require_final_newline();  // ASE, OVITO and kin end every line
   return std::make_unique<ExtXyzReader>(std::move(in));
 }
 

@@ -164,6 +164,7 @@ class LammpsDumpReader : public Reader {
 }  // namespace
 
 std::unique_ptr<Reader> make_lammps_dump_reader(std::unique_ptr<LineReader> in) {
+  in->require_final_newline();  // LAMMPS's dump writers end every line, the last included
   return std::make_unique<LammpsDumpReader>(std::move(in));
 }
 

@@ -55,6 +55,9 @@ bool LineReader::next(std::string_view& line) {
     if (!fill()) {
       if (pos_ == end_) return false;
       // Last line without a newline.
+      if (final_newline_) {
+        fail_at(line_ + 1, "the last line has no newline: the file was cut short (a whole file ends each line)");
+      }
       std::size_t len = end_ - pos_;
       if (buf_[end_ - 1] == '\r') --len;
       line = std::string_view(buf_.get() + pos_, len);

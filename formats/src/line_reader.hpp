@@ -29,6 +29,11 @@ class LineReader {
   // Skips n lines quickly; throws like expect() when the input ends first.
   void skip_lines(std::int64_t n, std::string_view what);
 
+  // A last line without its '\n' is an error naming it, not a complete line: for formats whose
+  // writers end every line (LAMMPS's dump, extended XYZ), where such a line is a file cut in
+  // the middle of a number (`head -c -10 run.dump`).
+  void require_final_newline() { final_newline_ = true; }
+
   std::int64_t line_number() const { return line_; }
   const std::string& name() const { return name_; }
   // Throws kin::Error "name:line: message" for the current line, or for the given one.
@@ -47,6 +52,7 @@ class LineReader {
   std::size_t pos_ = 0;
   std::size_t end_ = 0;
   bool eof_ = false;
+  bool final_newline_ = false;
   std::int64_t line_ = 0;
   std::vector<std::string_view> batch_;  // kept: a batch of lines is as long as a frame
 };

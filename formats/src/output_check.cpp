@@ -129,7 +129,36 @@ std::optional<std::string> series_member(const std::string& output, const std::v
   return std::nullopt;
 }
 
+// A name without the compression suffix readers look through.
+std::string uncompressed_name(const std::string& path) {
+  for (const std::string_view suffix : {".gz", ".zst", ".zstd"}) {
+    if (path.ends_with(suffix)) return path.substr(0, path.size() - suffix.size());
+  }
+  return path;
+}
+
 }  // namespace
+
+void check_inputs_distinct(const std::vector<std::string>& inputs) {
+  std::vector<Identity> ids;
+  std::vector<std::optional<SeriesName>> names;
+  for (const auto& input : inputs) {
+    ids.push_back(exists(input) || input == "-" ? identity(input == "-" ? "/dev/stdin" : input) : Identity{});
+    names.push_back(series_name(uncompressed_name(input)));
+  }
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    for (std::size_t j = 0; j < k; ++j) {
+      if (ids[k].name.empty() && ids[k] == ids[j] && ids[k].ino != 0) {
+        throw UsageError(inputs[j] + " and " + inputs[k] + " are the same file: its frames would count twice");
+      }
+      if (names[k] && names[j] && names[k]->before == names[j]->before && names[k]->after == names[j]->after &&
+          names[k]->number == names[j]->number) {
+        throw UsageError(inputs[j] + " and " + inputs[k] + " are one snapshot of a series (step " +
+                         std::to_string(names[k]->number) + "): its frames would count twice");
+      }
+    }
+  }
+}
 
 std::vector<std::string> files_read(const std::string& input) {
   if (input == "-") return {"/dev/stdin"};

@@ -1,10 +1,18 @@
 #include "kin/box.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "kin/error.hpp"
+#include "kin/number_format.hpp"
 
 namespace kin {
+
+void Box::set_shear(double rate) {
+  if (!std::isfinite(rate)) throw Error("the shear rate is " + format_number(rate) + ", not a finite number");
+  sheared = true;
+  shear_rate = rate;
+}
 
 Vec3 Box::centre() const { return from_fractional({0.5, 0.5, 0.5}); }
 

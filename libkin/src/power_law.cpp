@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,8 @@ LogPoints log_points(std::span<const double> x, std::span<const double> y) {
   if (x.size() < 3) throw Error("power-law fit needs at least 3 points, got " + std::to_string(x.size()));
   LogPoints p{std::vector<double>(x.size()), std::vector<double>(y.size())};
   for (std::size_t k = 0; k < x.size(); ++k) {
-    if (!(x[k] > 0.0) || !(y[k] > 0.0)) {
-      throw Error("power-law fit needs positive x and y; point " + std::to_string(k + 1) + " is (" +
+    if (!(x[k] > 0.0) || !(y[k] > 0.0) || !std::isfinite(x[k]) || !std::isfinite(y[k])) {
+      throw Error("power-law fit needs positive, finite x and y; point " + std::to_string(k + 1) + " is (" +
                   format_number(x[k]) + ", " + format_number(y[k]) + ")");
     }
     p.lx[k] = std::log(x[k]);
@@ -46,6 +47,8 @@ double r_squared(const LogPoints& p, double c0, double c1) {
     const double r = p.ly[k] - (c0 + c1 * p.lx[k]);
     residual += r * r;
   }
+  // A fit that failed (NaN coefficients) explains nothing: NaN, never the 1 of a perfect line.
+  if (!std::isfinite(residual) || !std::isfinite(total)) return std::numeric_limits<double>::quiet_NaN();
   return total > 0.0 ? 1.0 - residual / total : 1.0;
 }
 

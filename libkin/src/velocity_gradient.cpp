@@ -82,6 +82,10 @@ void gradients(Frame& frame, std::span<const NeighbourPair> pairs, const Velocit
   }
   counts.too_few_neighbours = too_few;
   counts.near_singular = singular;
+  // The other NaNs written: a NaN velocity reaches the grain and its neighbours.
+  std::size_t nan_total = 0;
+  for (std::size_t i = 0; i < n; ++i) nan_total += L[i].hasNaN() ? 1 : 0;
+  counts.nan_velocities = nan_total - too_few - singular;
 
   // Columns.
   for (int a = 0; a < D; ++a) {

@@ -102,7 +102,10 @@ table m3.tsv kin-corr -c dvy --map --shard 3/3
 expect_status 1 "$TOOLS/kin-merge" m1.tsv m3.tsv
 expect_stderr "kin-merge: error: m3.tsv: grid differs: 40x41 here, 40x42 in the first table (the parts' first frames differ in size: give every part the same kin-corr --grid-cells)"
 expect_status 2 "$TOOLS/kin-merge" p1.tsv p1.tsv
-expect_stderr "kin-merge: error: tables: 'p1.tsv' is given twice"
+expect_stderr "kin-merge: error: p1.tsv and p1.tsv are the same file: its frames would count twice"
+# By device and inode, not by name (issue 22, item 12).
+expect_status 2 "$TOOLS/kin-merge" p1.tsv ./p1.tsv
+expect_stderr "kin-merge: error: p1.tsv and ./p1.tsv are the same file: its frames would count twice"
 "$TOOLS/kin-fit" -q -x W -y sigma rev.tsv > fit.tsv
 expect_status 1 "$TOOLS/kin-merge" fit.tsv
 expect_stderr "kin-merge: error: fit.tsv: a kin-fit table: kin-merge adds kin-pdf, kin-rev, kin-corr and kin-zones tables"

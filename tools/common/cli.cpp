@@ -83,6 +83,8 @@ void add_verbosity(CLI::App& app, Verbosity& v) {
 }
 
 FrameSelection parse_frame_selection(const std::string& text) {
+  // An unset shell variable ($SLICE) is no selection: frame 0 alone would be a silent answer.
+  if (text.empty()) throw CLI::ValidationError("--frames", "is empty (expected FIRST:LAST:STEP, e.g. '0', '::10')");
   FrameSelection s;
   std::vector<std::string> parts{""};
   for (const char c : text) {

@@ -11,6 +11,7 @@
 
 #include "kin/affine.hpp"
 #include "kin/error.hpp"
+#include "kin/formats/output_check.hpp"
 #include "kin/formats/series.hpp"
 #include "kin/grains.hpp"
 #include "kin/number_format.hpp"
@@ -53,6 +54,7 @@ void add_dimension_option(CLI::App& app, int& dim) {
 
 FrameSource::FrameSource(const CLI::App& app, const FrameInput& input) : app_(app), input_(input) {
   check_outputs(input.paths);
+  formats::check_inputs_distinct(input.paths);
   std::size_t dropped = 0;
   paths_ = formats::in_series_order(formats::without_box_files(input.paths, dropped));
   if (dropped > 0) {

@@ -36,11 +36,9 @@ struct Box {
   Vec3 hi() const { return {hi(0), hi(1), hi(2)}; }
   bool triclinic() const { return xy != 0.0 || xz != 0.0 || yz != 0.0; }
   bool lees_edwards() const { return sheared; }
-  // Sets the Lees-Edwards shear rate (the box becomes sheared).
-  void set_shear(double rate) {
-    sheared = true;
-    shear_rate = rate;
-  }
+  // Sets the Lees-Edwards shear rate (the box becomes sheared). Throws kin::Error for a rate
+  // that is not finite: every image velocity, dvx and gradient would be NaN.
+  void set_shear(double rate);
   // vx of the image across the upper y face relative to the original.
   double shear_velocity() const { return shear_rate * length(1); }
   Vec3 centre() const;

@@ -29,6 +29,7 @@ struct VelocityGradientCounts {
   std::size_t grains = 0;
   std::size_t too_few_neighbours = 0;  // NaN: fewer than min_neighbours
   std::size_t near_singular = 0;       // NaN: <r r> near singular
+  std::size_t nan_velocities = 0;      // NaN: a NaN velocity of the grain or a neighbour
   double cutoff = 0.0;                 // the cutoff used
 };
 

@@ -26,4 +26,9 @@ struct Output {
 // A VTK output's box files and a .pvd's pieces count as the output.
 void check_outputs(const std::vector<Output>& outputs, const std::vector<std::string>& inputs, bool force);
 
+// Throws kin::UsageError when two inputs are one file (by device and inode: `run.xyz ./run.xyz`,
+// a link), or two files of one numbered series hold the same snapshot (dump.200.txt and
+// dump.200.txt.gz, as `dump.*` matches both): their frames would count twice.
+void check_inputs_distinct(const std::vector<std::string>& inputs);
+
 }  // namespace kin::formats

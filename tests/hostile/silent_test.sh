@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Silent wrong answers (issue 22, items 14-18): an empty --frames, a text file cut mid-line, a
+# power-law fit of non-finite points, the same input twice, a NaN shear rate.
+TOOLS=$1
+source "$(dirname "$0")/lib.sh"
+
+# 14. --frames "" (an unset $SLICE) is refused, not frame 0.
+expect_status 2 "$TOOLS/kin-pdf" -c vx --frames "" s.xyz
+expect_stderr "kin-pdf: error: --frames: is empty (expected FIRST:LAST:STEP, e.g. '0', '::10')"
+expect_no_stdout
+
+# 15. A text file cut mid-number, no final newline: an error naming its last line.
+head -c -10 s.dump > cut.dump
+lines=$(wc -l < cut.dump)
+expect_status 1 "$TOOLS/kin-info" cut.dump
+expect_stderr "kin-info: error: cut.dump:$((lines + 1)): the last line has no newline: the file was cut short (a whole file ends each line)"
+head -c -10 s.xyz > cut.xyz
+expect_status 1 "$TOOLS/kin-pdf" -c vx cut.xyz
+expect_stderr_has "cut.xyz:$(($(wc -l < cut.xyz) + 1)): the last line has no newline"
+expect_status 1 "$TOOLS/kin-convert" --frames 2 cut.xyz -
+expect_stderr_has "the last line has no newline"
+# A whole file still ends cleanly, through skip() too.
+expect_status 0 "$TOOLS/kin-convert" --frames 2 s.dump -
+
+# 16. kin-fit: non-finite points refused, naming the row.
+printf 'x\ty\n1\t2\n2\tinf\n3\t5\n4\t6\n' > inf.tsv
+expect_status 1 "$TOOLS/kin-fit" -x x -y y inf.tsv
+expect_stderr "kin-fit: error: inf.tsv: frame 0: row 2: (x, y) = (2, inf): a power law needs positive, finite x and y"
+printf 'x\ty\n1e-300\t3e-300\n1e-100\t1e-100\n1e100\t2e100\n1e300\t1e300\n' > wide.tsv
+expect_status 0 "$TOOLS/kin-fit" -x x -y y wide.tsv
+awk -F'\t' '!/^#/ && $1 != "prefactor" { if ($1 == "nan" || $2 == "nan" || $5 == "nan" || $5 == 1) exit 1 }' "$work/out" &&
+  pass || fail "kin-fit over 1e-300..1e300: $(tail -1 "$work/out")"
+
+# 17. The same input twice, by name, by another name, and as one snapshot compressed.
+expect_status 2 "$TOOLS/kin-pdf" -c vx s.xyz s.xyz
+expect_stderr "kin-pdf: error: s.xyz and s.xyz are the same file: its frames would count twice"
+expect_status 2 "$TOOLS/kin-pdf" -c vx s.xyz ./s.xyz
+expect_stderr "kin-pdf: error: s.xyz and ./s.xyz are the same file: its frames would count twice"
+ln s.xyz linked.xyz
+expect_status 2 "$TOOLS/kin-rev" -c vx s.xyz linked.xyz
+expect_stderr_has "s.xyz and linked.xyz are the same file"
+"$TOOLS/kin-convert" -q --frames 0 s.dump dump.200.txt --to lammps
+gzip -k dump.200.txt
+"$TOOLS/kin-convert" -q --frames 1 s.dump dump.100.txt --to lammps
+expect_status 2 "$TOOLS/kin-pdf" -c vx dump.100.txt dump.200.txt dump.200.txt.gz
+expect_stderr "kin-pdf: error: dump.200.txt and dump.200.txt.gz are one snapshot of a series (step 200): its frames would count twice"
+
+# 18. shear_rate=nan: an error naming the frame's line; NaN velocities counted in the report.
+sed '2s/shear_rate=0.1/shear_rate=nan/' s.xyz > nanrate.xyz
+expect_status 1 "$TOOLS/kin-nonaffine" nanrate.xyz
+expect_stderr "kin-nonaffine: error: nanrate.xyz:2: shear_rate=nan is not a finite number"
+awk 'NR == 3 { $7 = "nan" } { print }' s.xyz > nanv.xyz
+expect_status 0 "$TOOLS/kin-gradient" --frames 0 nanv.xyz
+nans=$(awk 'NR == 2 { n = split($0, f, ":"); } NR > 2 && NR <= 202 && $0 ~ /nan/ { c++ } END { print c + 0 }' "$work/out")
+expect_stderr_has "from NaN velocities"
+reported=$(grep -o 'NaN: [0-9]* with too few neighbours, [0-9]* near singular, [0-9]* from' "$work/err" | awk '{ print $2 + $7 + $10 }')
+[ "$reported" = "$nans" ] && pass || fail "kin-gradient reported $reported NaN grains, wrote $nans: $(cat "$work/err")"
+finish
