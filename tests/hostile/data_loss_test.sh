@@ -98,7 +98,7 @@ expect_status 2 "$TOOLS/kin-merge" --into A A B
 expect_stderr_has "--into A/pdf.tsv is A/pdf.tsv, an input"
 
 # 5. kin-shear: the trajectory, the checkpoint and its frames file are three files.
-small=(-I 0.2 -N 100 -L 10 --preshear 0.1 --strain 0.1 --every 0.05 --seed 1 --threads 1)
+small=(-I 0.2 -N 200 -L 12 --preshear 0.1 --strain 0.1 --every 0.05 --seed 1 --threads 1)
 expect_status 2 "$TOOLS/kin-shear" -q "${small[@]}" --checkpoint c -o c.frames.xyz
 expect_stderr "kin-shear: error: -o and the checkpoint's frames file are the same file (c.frames.xyz): one output would destroy the other"
 expect_status 2 "$TOOLS/kin-shear" -q "${small[@]}" --checkpoint z.xyz -o z.xyz

@@ -32,9 +32,14 @@ grep -qx '# vx.nan=1' "$work/out" && grep -qx '# vx.count=362' "$work/out" && pa
 "$TOOLS/kin-nonaffine" -q s.xyz > na.xyz
 awk 'NR == 7 { $(NF) = "nan" } { print }' na.xyz > na_nan.xyz  # dvy, the last column, of grain 5
 awk 'NR == 1 { print 199; next } NR != 7 { print }' na.xyz | awk 'NR > 1 && /^200$/ { print; next } { print }' > na_less.xyz
+# Each run's status is checked (issue 22, item 35): two failed runs give two empty files that
+# compare equal.
 for tool in "kin-corr -c dvy --max 4" "kin-rev -c dvy --widths 2:5:1" "kin-grid -c dvy --cell 3"; do  # d fixed: it is a mean over grains
-  $TOOLS/$tool --diameter 1 --frames 0 na_nan.xyz | grep -v '^# \(inputs\|.*nan\)=' | cut -f1-8 > with_nan.tsv
-  $TOOLS/$tool --diameter 1 --frames 0 na_less.xyz | grep -v '^# \(inputs\|.*nan\)=' | cut -f1-8 > without.tsv
+  expect_status 0 $TOOLS/$tool --diameter 1 --frames 0 na_nan.xyz
+  grep -v '^# \(inputs\|.*nan\)=' "$work/out" | cut -f1-8 > with_nan.tsv
+  expect_status 0 $TOOLS/$tool --diameter 1 --frames 0 na_less.xyz
+  grep -v '^# \(inputs\|.*nan\)=' "$work/out" | cut -f1-8 > without.tsv
+  [ "$(grep -vc '^#' with_nan.tsv)" -gt 1 ] && pass || fail "$tool: no rows"
   cmp -s with_nan.tsv without.tsv && pass || fail "$tool: a NaN value changes the result: $(diff with_nan.tsv without.tsv | head -4)"
 done
 

@@ -40,7 +40,7 @@ for plane in xy xz; do
   n_gr=$(awk 'NF == 2 && $2 == "Gr"' "$work/out" | wc -l)
   [ "$n_gr" -eq 864 ] && pass || fail "element read back: $n_gr rows of 'Gr', 4 x 216 expected"
   expect_status 0 "$TOOLS/kin-convert" -q back.dump -
-  "$TOOLS/kin-convert" -q $plane.element.dump - > direct.xyz
+  "$TOOLS/kin-convert" -q $plane.element.dump - > direct.xyz || fail "kin-convert $plane.element.dump"
   cmp -s "$work/out" direct.xyz && pass || fail "the element dump written by kin reads differently"
   # One file per snapshot, given in the shell's (lexical) order 1000 1250 500 750: read in
   # step order, the same frames as the single dump.

@@ -33,7 +33,7 @@ ITEM: ATOMS id type x y vx vy diameter
 DUMP
 
 # dump -> stream -> dump through pipes reproduces the file's numbers exactly.
-expect_status 0 bash -c "'$TOOLS/kin-convert' run.dump | '$TOOLS/kin-convert' - --to extxyz | '$TOOLS/kin-convert' - back.dump"
+expect_status 0 bash -o pipefail -c "'$TOOLS/kin-convert' run.dump | '$TOOLS/kin-convert' - --to extxyz | '$TOOLS/kin-convert' - back.dump"
 expect_status 0 "$TOOLS/kin-convert" run.dump direct.dump
 cmp -s back.dump direct.dump && pass || fail "dump through two pipes differs from a direct conversion"
 expect_status 0 "$TOOLS/kin-convert" back.dump back.xyz

@@ -12,7 +12,7 @@ cd "$work"
 # Both threads counts, every output format, and the stderr line with the counts.
 for ext in xyz dump h5; do
   for t in 1 2; do
-    expect_status 0 env OMP_NUM_THREADS=$t sh -c "'$TOOLS/kin-nonaffine' flow.xyz | '$TOOLS/kin-gradient' -o grad$t.$ext"
+    expect_status 0 env OMP_NUM_THREADS=$t bash -o pipefail -c "'$TOOLS/kin-nonaffine' flow.xyz | '$TOOLS/kin-gradient' -o grad$t.$ext"
     cp "$work/err" err$t
   done
   cmp -s grad1.$ext grad2.$ext && pass || fail "1 and 2 threads write different $ext"
@@ -22,7 +22,8 @@ grep -q "grains 7200, NaN" err1 && pass || fail "kin-gradient's count line: $(ca
 # Run on the frames one by one, the same bytes.
 : > one_by_one.xyz
 for k in $(seq 0 23); do
-  "$TOOLS/kin-nonaffine" -q --frames $k:$((k + 1)) flow.xyz | "$TOOLS/kin-gradient" -q >> one_by_one.xyz
+  "$TOOLS/kin-nonaffine" -q --frames $k:$((k + 1)) flow.xyz | "$TOOLS/kin-gradient" -q >> one_by_one.xyz ||
+    fail "frame $k alone: kin-nonaffine | kin-gradient failed"
 done
 cmp -s one_by_one.xyz grad1.xyz && pass || fail "frames one at a time differ from the stream"
 

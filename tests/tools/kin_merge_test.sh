@@ -73,7 +73,7 @@ python3 "$same" all.tsv off.tsv > /dev/null && fail "a changed count compares eq
 table p1.tsv kin-pdf -c dvx --range -0.5:0.5 --bins 20 --shard 1/2
 table p2.tsv kin-pdf -c dvx --range -0.5:0.5 --bins 20 --shard 2/2
 gzip -k p2.tsv
-expect_status 0 sh -c "cat p1.tsv | '$TOOLS/kin-merge' - p2.tsv.gz"
+expect_status 0 bash -o pipefail -c "cat p1.tsv | '$TOOLS/kin-merge' - p2.tsv.gz"
 python3 "$same" all.tsv "$work/out" > diff.txt && pass || fail "stdin and gzip: $(cat diff.txt)"
 grep -qx '# inputs=2 tables' "$work/out" && pass || fail "the inputs are not counted: $(grep inputs "$work/out")"
 expect_status 0 "$TOOLS/kin-merge" -o merged.tsv p1.tsv p2.tsv
@@ -125,7 +125,8 @@ cp p2.tsv.gz part2/pdf.tsv.gz && table part2/corr.tsv kin-corr -c dvy --shard 2/
   table part2/corrmap.tsv kin-corr -c dvy --map --shard 2/2
 expect_status 0 "$TOOLS/kin-merge" -q --into merged part1 part2
 for name in pdf.tsv.gz corr.tsv corrmap.tsv; do
-  "$TOOLS/kin-merge" -q -o "alone-$name" "part1/$name" "part2/$name"
+  expect_status 0 "$TOOLS/kin-merge" -q -o "alone-$name" "part1/$name" "part2/$name"
+  [ -s "merged/$name" ] && pass || fail "--into wrote no merged/$name"
   cmp -s <(gzip -cdf "merged/$name") <(gzip -cdf "alone-$name") && pass || fail "--into: merged/$name differs from its merge alone"
 done
 [ "$(ls merged | wc -l)" -eq 3 ] && pass || fail "--into wrote other than the 3 tables: $(ls merged)"

@@ -50,6 +50,6 @@ else
 fi
 
 # A stream into the kinematics tools.
-expect_status 0 bash -c "'$TOOLS/kin-shear' ${small[*]} -o - | '$TOOLS/kin-gradient' | '$TOOLS/kin-pdf' -c eps_s > pdf.tsv"
+expect_status 0 bash -o pipefail -c "'$TOOLS/kin-shear' ${small[*]} -o - | '$TOOLS/kin-gradient' | '$TOOLS/kin-pdf' -c eps_s > pdf.tsv"
 grep -q '^# eps_s.count=' pdf.tsv && pass || fail "no PDF from the kin-shear stream"
 finish
