@@ -50,6 +50,18 @@ class ExtXyzReader : public Reader {
                                            std::to_string(forced) + " was given");
     }
     if (forced != 0) frame.dim = forced;
+    if (forced == 0 && said_dim_ == 0) {
+      // ASE writes a 2D system as pos:R:3 with z = 0 and pbc="T T F", no dimension=: read as
+      // 3D, every <r r> is singular and kin-gradient answers NaN for nearly every grain. As for
+      // a LAMMPS dump, the first frame decides; a later one that leaves the plane is an error.
+      if (decided_dim_ == 0) {
+        decided_dim_ = planar(frame) ? 2 : 3;
+        if (decided_dim_ == 2) {
+          notes_.push_back("no dimension= and every z and vz is 0 in a non-periodic z: read as 2D (--dim 3 keeps 3D)");
+        }
+      }
+      frame.dim = decided_dim_;
+    }
     if (frame.dim == 2) {
       // A 2D frame lies in the plane: a z or vz that is not 0 would be dropped, not read.
       for (const char* c : {"z", "vz"}) {
@@ -59,7 +71,10 @@ class ExtXyzReader : public Reader {
         if (off == v.end()) continue;
         in_->fail_at(first_row_line + (off - v.begin()),
                      std::string(c) + " is " + format_number(*off) + " in a 2D frame (" +
-                         (said_dim_ == 2 ? "dimension=2" : "--dim 2") + "): 2D frames have z = vz = 0");
+                         (said_dim_ == 2 ? "dimension=2"
+                          : forced == 2  ? "--dim 2"
+                                         : "read as 2D: the first frame lies in z = 0; --dim 3 reads 3D") +
+                         "): 2D frames have z = vz = 0");
       }
       frame.remove("z");
       frame.remove("vz");
@@ -213,8 +228,27 @@ class ExtXyzReader : public Reader {
     }
   }
 
+  // Whether a frame that does not say its dimension is a plane: z (and vz) all exactly 0, with
+  // z not periodic (a periodic z of one layer is a 3D slab).
+  static bool planar(const Frame& frame) {
+    if (frame.box.periodic[2] || !frame.has("z") || frame.column("z").type() != ColumnType::Real) return false;
+    for (const char* c : {"z", "vz"}) {
+      if (!frame.has(c)) continue;
+      if (frame.column(c).type() != ColumnType::Real) return false;
+      const auto v = frame.real(c);
+      if (std::any_of(v.begin(), v.end(), [](double x) { return x != 0.0; })) return false;
+    }
+    return frame.size() > 0;
+  }
+
+ public:
+  const std::vector<std::string>& notes() const override { return notes_; }
+
+ private:
   std::unique_ptr<LineReader> in_;
-  int said_dim_ = 0;  // the dimension= of the frame being read, 0 when it has none
+  int said_dim_ = 0;     // the dimension= of the frame being read, 0 when it has none
+  int decided_dim_ = 0;  // for frames without dimension=: by the first of them
+  std::vector<std::string> notes_;
 };
 
 }  // namespace

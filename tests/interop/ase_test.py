@@ -59,4 +59,37 @@ with tempfile.TemporaryDirectory() as tmp:
     check(np.array_equal(a.cell.array, [[10, 0, 0], [1, 8, 0], [0, 0, 1]]), f"2D cell {a.cell.array}")
     check(a.info.get("dimension") == 2 and a.info.get("Timestep") == 5, f"info {a.info}")
 
+    # Issue 22, item 22: a 2D system as ASE writes it (z = 0, pbc="T T F", no dimension=) is read
+    # as 2D with a note: its gradients are those of an affine field, not NaN ("near singular").
+    side = 12
+    grid = np.array([[i + 0.5 + 0.25 * (j % 2), j * 0.9 + 0.45, 0.0] for j in range(side) for i in range(side)])
+    gdot = 0.3
+    flat = ase.Atoms("Ar" * len(grid), positions=grid, cell=[side, side * 0.9, 1.0], pbc=[True, True, False])
+    # As "velo" (ASE writes set_velocities as momenta, which kin does not read as velocities).
+    flat.set_array("velo", np.column_stack([gdot * (grid[:, 1] - side * 0.45), np.zeros(len(grid)),
+                                            np.zeros(len(grid))]))
+    flat.set_array("radius", np.full(len(grid), 0.5))
+    flat_file = os.path.join(tmp, "flat.xyz")
+    ase.io.write(flat_file, flat, format="extxyz")
+    with open(flat_file) as f:
+        check("dimension" not in f.readlines()[1], "ASE wrote dimension=")
+    result = subprocess.run([f"{tools}/kin-gradient", "--gdot", str(gdot), flat_file, "--cutoff", "1.5"],
+                            capture_output=True, text=True)
+    check(result.returncode == 0, f"kin-gradient of ASE's 2D file: {result.stderr}")
+    check("read as 2D" in result.stderr, f"no note of the 2D reading: {result.stderr}")
+    check("NaN: 0 with too few neighbours, 0 near singular" in result.stderr, f"NaN gradients: {result.stderr}")
+    lines = result.stdout.splitlines()
+    props = lines[1].split("Properties=")[1].split()[0].split(":")
+    index, at = {}, 0
+    for k in range(0, len(props), 3):
+        for c in range(int(props[k + 2])):
+            index[props[k] if int(props[k + 2]) == 1 else f"{props[k]}{c}"] = at
+            at += 1
+    check("Lxy" in index, f"no Lxy column (read as 3D?): {props}")
+    if "Lxy" in index:
+        lxy = np.array([float(line.split()[index["Lxy"]]) for line in lines[2:]])
+        check(np.allclose(lxy, gdot, atol=1e-12), f"Lxy of the affine field: {lxy[:4]}, expected {gdot}")
+    result = subprocess.run([f"{tools}/kin-info", "--dim", "3", flat_file], capture_output=True, text=True)
+    check("dimension: 3" in result.stdout, f"--dim 3 does not keep 3D: {result.stdout}")
+
 finish()
