@@ -15,6 +15,12 @@
 # Every recipe is a pipeline a user can copy and run on their own data. One target per
 # inertial number and analysis: `make -j2` runs them side by side, an interrupted run resumes,
 # and a changed tool re-runs only what depends on it.
+# Recipes are pipelines of kin tools: extended XYZ has no end marker, so a tool that fails
+# upstream after some frames leaves a valid-looking stream downstream. pipefail makes the
+# recipe (and make) fail with it.
+SHELL := /bin/bash
+.SHELLFLAGS := -o pipefail -c
+
 PROFILE ?= quick
 include profile-$(PROFILE).mk
 TOOLS   ?= $(abspath ../../build/tools)

@@ -102,7 +102,9 @@ void convert(const unsigned char* p, std::size_t count, const Type& t, bool litt
 }
 
 // The data bytes of one binary block (header, then data), decompressed when the file says.
-std::string block_data(std::string_view block, const Layout& layout, std::size_t want, const std::string& where) {
+// `consumed` gets the bytes of `block` the data took (its headers included).
+std::string block_data(std::string_view block, const Layout& layout, std::size_t want, const std::string& where,
+                       std::size_t& consumed) {
   const auto* p = reinterpret_cast<const unsigned char*>(block.data());
   const std::size_t h = static_cast<std::size_t>(layout.header_bytes);
   if (!layout.zlib) {
@@ -113,6 +115,7 @@ std::string block_data(std::string_view block, const Layout& layout, std::size_t
                   std::to_string(want));
     }
     if (block.size() - h < want) throw Error(where + ": binary data cut short");
+    consumed = h + want;
     return std::string(block.substr(h, want));
   }
   if (block.size() < 3 * h) throw Error(where + ": compressed data cut short (no header)");
@@ -159,6 +162,7 @@ std::string block_data(std::string_view block, const Layout& layout, std::size_t
     throw Error(where + ": zlib data is corrupt (block " + std::to_string(bad + 1) + " of " + std::to_string(blocks) +
                 ")");
   }
+  consumed = at;
   return out;
 }
 
@@ -252,13 +256,30 @@ Values decode(const ArrayInfo& info, const Layout& layout, std::string_view text
   }
   std::string bytes;
   if (info.format == "binary") {
-    bytes = block_data(base64_decode(text, at), layout, want, at);
+    std::size_t consumed = 0;
+    bytes = block_data(base64_decode(text, at), layout, want, at, consumed);
   } else if (info.format == "appended") {
     if (info.offset > appended.size())
       throw Error(at + ": offset " + std::to_string(info.offset) + " is past the data");
     const std::size_t end = std::min(std::max(next_offset, info.offset), appended.size());
     const auto piece = appended.substr(info.offset, appended_base64 ? end - info.offset : std::string_view::npos);
-    bytes = block_data(appended_base64 ? std::string_view(base64_decode(piece, at)) : piece, layout, want, at);
+    std::size_t consumed = 0;
+    bytes = block_data(appended_base64 ? std::string_view(base64_decode(piece, at)) : piece, layout, want, at, consumed);
+    if (!appended_base64) {
+      // Raw blocks lie end to end: each must end where the next array starts (or, the last,
+      // before the closing tag). A header_type that is not the writer's (UInt32 read over
+      // UInt64 sizes) still finds a plausible size in the low bytes, and reads garbage.
+      const bool last = next_offset <= info.offset || next_offset >= appended.size();
+      const std::string_view rest = piece.substr(std::min(consumed, piece.size()));
+      const bool fits = last ? rest.substr(0, rest.find('<')).find_first_not_of(" \t\r\n") == std::string_view::npos
+                             : consumed == next_offset - info.offset;
+      if (!fits) {
+        throw Error(at + ": its block of " + std::to_string(consumed) + " bytes does not end where " +
+                    (last ? std::string("the appended data does") : "the next array starts (offset " +
+                                                                        std::to_string(next_offset) + ")") +
+                    ": offsets and block sizes do not add up (is header_type the writer's?)");
+      }
+    }
   } else {
     throw Error(at + ": format '" + printable(info.format) + "' is not ascii, binary or appended");
   }

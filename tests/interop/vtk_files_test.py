@@ -312,6 +312,13 @@ with tempfile.TemporaryDirectory() as tmp:
         f.write(open("par.pvtp").read().replace("par_2.vtp", "nosuch_2.vtp"))
     with open("mismatched.pvtp", "w") as f:  # a piece with other arrays than the first
         f.write(open("par.pvtp").read().replace("par_2.vtp", "mfix.vtp"))
+    # Issue 22, item 19: raw appended data with UInt64 headers, the file's header_type edited to
+    # UInt32: the low half of each size is right, the data is read from 4 bytes too early.
+    write(polydata(LIGGGHTS), "h64.vtp", "appended", False, header64=True)
+    raw = open("h64.vtp", "rb").read()
+    check(b'header_type="UInt64"' in raw, "VTK did not write UInt64 headers")
+    cases["h32.vtp"] = raw.replace(b'header_type="UInt64"', b'header_type="UInt32"')
+    check(run("kin-convert", "h64.vtp", "-").returncode == 0, "the UInt64 file itself is refused")
     for name, data in cases.items():
         with open(name, "wb") as f:
             f.write(data)
