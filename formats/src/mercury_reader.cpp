@@ -12,7 +12,9 @@
 // extents; without one, the header's box, not periodic.
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -85,14 +87,26 @@ Restart read_restart(const std::string& data_path) {
   Restart r;
   if (data_path == "stdin") return r;
   const fs::path path = restart_path(data_path);
-  std::ifstream in(path);
-  if (!in) return r;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return r;
   r.found = true;
   r.path = path.string();
-  bool have_time = false;
+  // A restart beside the data that cannot be read must not pass for "no periodic boundaries".
+  if (fs::is_directory(path, ec)) throw Error(r.path + ": is a directory, not the run's .restart");
+  std::ifstream in(path);
+  if (!in) throw Error(r.path + ": cannot read it: " + std::strerror(errno));
+  bool have_time = false, started = false;
   std::string line;
   for (std::int64_t number = 1; std::getline(in, line); ++number) {
     const std::string where = r.path + ":" + std::to_string(number);
+    if (!started) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      // DPMBase::write begins every restart so.
+      if (line.compare(line.find_first_not_of(" \t"), 15, "restart_version") != 0) {
+        throw Error(where + ": not a MercuryDPM .restart (it begins with 'restart_version')");
+      }
+      started = true;
+    }
     const KeyValues kv(line, where);
     if (kv.empty()) continue;
     if (!have_time && kv.has("timeStep") && kv.has("time")) {
@@ -127,6 +141,7 @@ Restart read_restart(const std::string& data_path) {
       r.periodic[axis] = r.has_extent[axis] = true;
     }
   }
+  if (!started) throw Error(r.path + ": empty: not a MercuryDPM .restart");
   if (r.lees_edwards && !have_time) throw Error(r.path + ": no 'time' (the Lees-Edwards shift is given at it)");
   return r;
 }
@@ -162,6 +177,12 @@ class MercuryReader : public Reader {
       h[k] = *v;
     }
     if (!(h[0] >= 0.0) || h[0] != std::floor(h[0]) || h[0] > 9e15) {
+      if (frames_ > 0) {
+        in_->fail(
+            "expected the next frame's header (a count, the time, the box), found a row: is the count of the "
+            "frame before (" +
+            std::to_string(last_count_) + ") smaller than its rows?");
+      }
       in_->fail("header: the particle count is not a whole number");
     }
     const auto n = static_cast<std::size_t>(h[0]);
@@ -202,6 +223,8 @@ class MercuryReader : public Reader {
     }
     auto id = frame.add_integer("id");
     for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(i + 1);
+    if (restart_.found) check_inside_restart_box(frame);
+    last_count_ = n;
     ++frames_;
     return true;
   }
@@ -235,6 +258,27 @@ class MercuryReader : public Reader {
     }
   }
 
+  // A .restart of another run (a 5x5 box beside 10x10 data) gives boxes the grains are not in:
+  // every image and neighbour would be wrong. MercuryDPM keeps grains within a diameter of a
+  // periodic boundary's extent.
+  void check_inside_restart_box(const Frame& frame) const {
+    double diameter = 0.0;
+    if (frame.has("radius")) {
+      for (const double r : frame.real("radius")) diameter = std::max(diameter, 2.0 * r);
+    }
+    for (int a = 0; a < dim_; ++a) {
+      if (!restart_.has_extent[a]) continue;
+      const auto v = frame.real(std::string(1, "xyz"[a]));
+      const double lo = restart_.lo[a] - diameter, hi = restart_.hi[a] + diameter;
+      const auto out = std::find_if(v.begin(), v.end(), [&](double x) { return x < lo || x > hi; });
+      if (out == v.end()) continue;
+      throw Error(name() + ": frame " + std::to_string(frames_) + ": particle " + std::to_string(out - v.begin() + 1) +
+                  " has " + std::string(1, "xyz"[a]) + " = " + format_number(*out) + ", outside " + restart_.path +
+                  "'s box [" + format_number(restart_.lo[a]) + ", " + format_number(restart_.hi[a]) +
+                  "] by more than a diameter: is the .restart of another run?");
+    }
+  }
+
   // Rows longer than the format (MercuryDPM's MPI builds add two flags, drivers their own
   // columns): the extra fields are passed over, as MercuryDPM's own reader does, and said once.
   void add_extra_columns(std::vector<Slot>& slots, int columns) {
@@ -254,7 +298,7 @@ class MercuryReader : public Reader {
   std::vector<std::string> notes_, warnings_;
   std::int64_t frames_ = 0;
   int dim_ = 2;
-  std::size_t first_count_ = 0;
+  std::size_t first_count_ = 0, last_count_ = 0;
   bool count_warned_ = false, extra_noted_ = false;
 };
 

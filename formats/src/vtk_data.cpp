@@ -264,7 +264,8 @@ Values decode(const ArrayInfo& info, const Layout& layout, std::string_view text
     const std::size_t end = std::min(std::max(next_offset, info.offset), appended.size());
     const auto piece = appended.substr(info.offset, appended_base64 ? end - info.offset : std::string_view::npos);
     std::size_t consumed = 0;
-    bytes = block_data(appended_base64 ? std::string_view(base64_decode(piece, at)) : piece, layout, want, at, consumed);
+    bytes =
+        block_data(appended_base64 ? std::string_view(base64_decode(piece, at)) : piece, layout, want, at, consumed);
     if (!appended_base64) {
       // Raw blocks lie end to end: each must end where the next array starts (or, the last,
       // before the closing tag). A header_type that is not the writer's (UInt32 read over
@@ -275,8 +276,8 @@ Values decode(const ArrayInfo& info, const Layout& layout, std::string_view text
                              : consumed == next_offset - info.offset;
       if (!fits) {
         throw Error(at + ": its block of " + std::to_string(consumed) + " bytes does not end where " +
-                    (last ? std::string("the appended data does") : "the next array starts (offset " +
-                                                                        std::to_string(next_offset) + ")") +
+                    (last ? std::string("the appended data does")
+                          : "the next array starts (offset " + std::to_string(next_offset) + ")") +
                     ": offsets and block sizes do not add up (is header_type the writer's?)");
       }
     }

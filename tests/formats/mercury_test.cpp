@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <sstream>
 
@@ -237,6 +238,41 @@ TEST(MercuryData, MalformedFilesAndRestartsAreOneClearError) {
     EXPECT_NE(message.find(restarts[k].second), std::string::npos) << "restart " << k << ": " << message;
     EXPECT_NE(message.find(stem + ".restart:"), std::string::npos) << message;
   }
+}
+
+// Issue 22, items 20 and 34: a .restart that does not fit its .data, one that cannot be read,
+// and a count smaller than its rows are each an error that says so.
+TEST(MercuryData, ARestartOfAnotherRunOrNoRestartAtAllIsRefusedNamingBothFiles) {
+  TempDir dir;
+  std::string rows;
+  for (int k = 0; k < 4; ++k) rows += n(1.5 + 2.0 * k) + " " + n(8.5 - k) + " 0 0 0.5 0 0 0\n";
+  const std::string data = "4 0 0 0 10 10 \n" + rows;
+  write_file(dir.file("other.data"), data);
+  write_file(dir.file("other.restart"),
+             restart(0.0, "LeesEdwardsBoundary id 0 left 0 right 5 down 0 up 5 shift 0 vel 1\n"));
+  const std::string message = error_of(dir.file("other.data"));
+  EXPECT_NE(message.find(dir.file("other.data") + ": frame 0: particle 4 has x = 7.5, outside " +
+                         dir.file("other.restart") + "'s box [0, 5] by more than a diameter"),
+            std::string::npos)
+      << message;
+  // The same data with its own 10x10 restart reads.
+  write_file(dir.file("own.data"), data);
+  write_file(dir.file("own.restart"),
+             restart(0.0, "LeesEdwardsBoundary id 0 left 0 right 10 down 0 up 10 shift 0 vel 1\n"));
+  EXPECT_EQ(error_of(dir.file("own.data")), "(no error)");
+  // A directory, and bytes that are no restart, where the restart should be.
+  write_file(dir.file("dir.data"), data);
+  std::filesystem::create_directory(dir.file("dir.restart"));
+  EXPECT_EQ(error_of(dir.file("dir.data")), dir.file("dir.restart") + ": is a directory, not the run's .restart");
+  write_file(dir.file("bin.data"), data);
+  write_file(dir.file("bin.restart"), std::string("\x89HDF\r\n\x1a\n\0\0\x01", 11));
+  EXPECT_EQ(error_of(dir.file("bin.data")),
+            dir.file("bin.restart") + ":1: not a MercuryDPM .restart (it begins with 'restart_version')");
+  // A count smaller than the rows: the next "header" is a row.
+  write_file(dir.file("short.data"), "3 0 0 0 10 10 \n" + rows);
+  const std::string count = error_of(dir.file("short.data"));
+  EXPECT_NE(count.find("found a row: is the count of the frame before (3) smaller than its rows?"), std::string::npos)
+      << count;
 }
 
 }  // namespace
