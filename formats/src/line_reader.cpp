@@ -10,6 +10,9 @@ namespace {
 constexpr std::size_t kBlock = 1 << 20;
 }
 
+static_assert(kMaxLine % kBlock == 0 && ((kMaxLine / kBlock) & (kMaxLine / kBlock - 1)) == 0,
+              "the buffer doubles from kBlock: kMaxLine is where it stops");
+
 LineReader::LineReader(std::unique_ptr<ByteSource> source, std::string name)
     : source_(std::move(source)),
       name_(std::move(name)),
@@ -22,6 +25,11 @@ bool LineReader::fill() {
     std::memmove(buf_.get(), buf_.get() + pos_, end_ - pos_);
     end_ -= pos_;
     pos_ = 0;
+  }
+  if (end_ == capacity_ && capacity_ >= kMaxLine) {
+    // A 200 MB extended XYZ comment line took 800 MB (the buffer, the line, its key=values).
+    fail_at(line_ + 1, "a line longer than " + std::to_string(kMaxLine >> 20) +
+                           " MiB: no line of a trajectory or table is that long (a binary file?)");
   }
   if (end_ == capacity_) {  // a line longer than the block
     auto bigger = std::make_unique_for_overwrite<char[]>(2 * capacity_);

@@ -11,6 +11,9 @@
 
 namespace kin::formats {
 
+// The longest line read (an extended XYZ comment line, a table row): past it, an error.
+inline constexpr std::size_t kMaxLine = std::size_t{16} << 20;
+
 class LineReader {
  public:
   LineReader(std::unique_ptr<ByteSource> source, std::string name);

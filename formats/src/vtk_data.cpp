@@ -227,6 +227,12 @@ Values decode(const ArrayInfo& info, const Layout& layout, std::string_view text
   out.float32 = t.is_float32;
   const std::size_t want = count * static_cast<std::size_t>(t.size);
   if (info.format == "ascii") {
+    // Each value takes a character and a separator: a count the text cannot hold is refused
+    // before the values are reserved (NumberOfPoints="1000000000" in a file of a few kB).
+    if (count > text.size() / 2 + 1) {
+      throw Error(at + " has at most " + std::to_string(text.size() / 2 + 1) + " values in its " +
+                  std::to_string(text.size()) + " bytes of text, " + std::to_string(count) + " expected");
+    }
     std::size_t got = 0;
     std::size_t i = 0;
     if (t.integer) out.integers.reserve(count);

@@ -303,11 +303,13 @@ class VtkReader : public Reader {
       throw Error(path + ": NumberOfPoints '" + printable(n_attr.value()) + "' is not a count");
     const auto count = static_cast<std::size_t>(n);
     refuse_box_file(doc, piece, count, path);
-    frame.resize(count);
     const auto points = piece.child("Points").child("DataArray");
     if (!points) throw Error(path + ": a Piece without Points");
     if (info_of(points).components != 3) throw Error(path + ": Points must have 3 components");
+    // The points first: their data says whether NumberOfPoints is true before a frame of that
+    // many is allocated.
     const auto xyz = decode(doc, points, 3 * count, path);
+    frame.resize(count);
     if (xyz.integer) throw Error(path + ": Points are integers");
     float32_positions_ = float32_positions_ || xyz.float32;
     auto x = frame.add_real("x"), y = frame.add_real("y"), z = frame.add_real("z");

@@ -46,4 +46,27 @@ if mount -t tmpfs -o size=64k tmpfs small 2> /dev/null; then
 else
   echo "crashes_test: no tmpfs mount here: the full-disk H5MD check is skipped"
 fi
+# 31. A VTK ascii file declaring 10^9 points in a few hundred bytes: refused with the numbers.
+cat > huge.vtp <<'VTP'
+<?xml version="1.0"?>
+<VTKFile type="PolyData" version="1.0">
+  <PolyData>
+    <Piece NumberOfPoints="1000000000">
+      <Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">0 0 0 1 1 1</DataArray></Points>
+    </Piece>
+  </PolyData>
+</VTKFile>
+VTP
+expect_status 1 "$TOOLS/kin-info" huge.vtp
+expect_stderr "kin-info: error: huge.vtp: DataArray '' has at most 6 values in its 11 bytes of text, 3000000000 expected"
+
+# 33. An extended XYZ comment line past 16 MiB is refused with the limit; one under it reads.
+make_comment() {  # make_comment BYTES FILE: one frame whose comment line holds BYTES of padding
+  { echo 1; printf 'Properties=species:S:1:pos:R:3 pad="'; head -c "$1" /dev/zero | tr '\0' x; echo '"'; echo 'H 0 0 0'; } > "$2"
+}
+make_comment $((16 * 1024 * 1024)) long.xyz
+expect_status 1 "$TOOLS/kin-info" long.xyz
+expect_stderr "kin-info: error: long.xyz:2: a line longer than 16 MiB: no line of a trajectory or table is that long (a binary file?)"
+make_comment $((15 * 1024 * 1024)) shorter.xyz
+expect_status 0 "$TOOLS/kin-info" shorter.xyz
 finish
