@@ -2,9 +2,11 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -49,6 +51,14 @@ void refuse_to_overwrite(const std::string& checkpoint, const std::string& outpu
                                                  ": resume it with 'kin-shear --restart --checkpoint " + checkpoint +
                                                  " -o " + output + "', or remove " + checkpoint + " and " +
                                                  kin::tools::ShearOutput::frames_path(checkpoint) + " to start afresh");
+}
+
+// Threads when neither --threads nor OMP_NUM_THREADS says: one per 4000 grains, up to the
+// processors. Measured (2-core machine, 0.3 strain): 2 threads against 1 take 1.5x as long at
+// 1000 grains, the same at 3000, 0.71x at 10000; with the other core busy, 5.9x as long at 300
+// grains (0.71 s against 0.12 s: threads waiting at the step's barriers for a descheduled one).
+int default_threads(std::int64_t grains) {
+  return static_cast<int>(std::clamp<std::int64_t>(grains / 4000, 1, omp_get_num_procs()));
 }
 
 // The trajectory, the checkpoint and the checkpoint's frames file are three files: one named as
@@ -147,11 +157,12 @@ int main(int argc, char** argv) {
                "Continue the run saved in --checkpoint: the physical options come from it, the frames written "
                "so far are written again, and the rest follow exactly as if the run had not stopped");
   app.add_option("--threads", threads,
-                 "OpenMP threads (default: OMP_NUM_THREADS or all cores; at most the machine's processors)")
+                 "OpenMP threads (default: OMP_NUM_THREADS, else one per 4000 grains up to the processors this "
+                 "process may use: fewer grains a thread spend more time waiting at each step than computing)")
       ->check(integer_range(1, 1000000));
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
-    omp_set_num_threads(kin::tools::available_threads(threads > 0 ? threads : omp_get_max_threads()));
+    if (threads > 0) omp_set_num_threads(kin::tools::available_threads(threads));
     if (restart && checkpoint.empty()) throw CLI::ValidationError("--restart", "needs --checkpoint FILE");
     std::unique_ptr<kin::sim::PlaneShearRun> run;
     if (output != "-" && !kin::formats::format_from_extension(output)) {
@@ -191,6 +202,9 @@ int main(int argc, char** argv) {
       run = std::make_unique<kin::sim::PlaneShearRun>(prm);
     }
     const auto& p = run->parameters();
+    if (threads == 0 && std::getenv("OMP_NUM_THREADS") == nullptr) {
+      omp_set_num_threads(default_threads(p.grains));
+    }
     kin::tools::info("I = " + kin::tools::readable(p.inertial) + ", " + std::to_string(p.grains) +
                      " grains, time step " + kin::tools::readable(run->simulation().time_step()) + " t_i, " +
                      std::to_string(run->steps_per_interval()) + " steps per frame");

@@ -54,7 +54,18 @@ expect_no_stdout
 
 # 13. More threads than the machine has: capped, and said.
 expect_status 0 "$TOOLS/kin-shear" -q --threads 100000 -I 0.2 -N 200 -L 12 --preshear 0.05 --strain 0.05 --every 0.05 -o run.xyz
-expect_stderr "kin-shear: warning: 100000 threads asked for, but this machine has $(nproc) processors: using $(nproc)"
+expect_stderr "kin-shear: warning: 100000 threads asked for, but this process may run on $(nproc) processors (its CPU affinity): using $(nproc)"
+# Issue 22, item 32: OMP_NUM_THREADS past the processors, in every tool (libgomp failed to
+# create 5000); under taskset the affinity is what counts.
+expect_status 0 env OMP_NUM_THREADS=5000 "$TOOLS/kin-pdf" -c vx s.xyz
+expect_stderr "kin-pdf: warning: 5000 threads asked for, but this process may run on $(nproc) processors (its CPU affinity): using $(nproc)"
+if command -v taskset > /dev/null; then
+  expect_status 0 taskset -c 0 env OMP_NUM_THREADS=2 "$TOOLS/kin-gradient" -q s.xyz -o g1.xyz
+  expect_stderr "kin-gradient: warning: 2 threads asked for, but this process may run on 1 processors (its CPU affinity): using 1"
+fi
+# kin-shear without --threads: one thread per 4000 grains (a 200-grain run on one).
+expect_status 0 env -u OMP_NUM_THREADS "$TOOLS/kin-shear" -I 0.2 -N 200 -L 12 --preshear 0.05 --strain 0.05 --every 0.05 -o run.xyz
+expect_stderr_has ", 1 threads)"
 
 # 16. Usage errors are status 2 (and one line, CLI11's own among them).
 usage "$TOOLS/kin-shear" -o x.unknown

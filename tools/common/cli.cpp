@@ -46,6 +46,10 @@ int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) 
   }
   // A killed run leaves no half-written file behind.
   formats::remove_temporaries_on_signals();
+  // OMP_NUM_THREADS past the processors this process may run on (its affinity): libgomp fails
+  // to create thousands ("Thread creation failed", exit 1 with no kin message), and more
+  // threads than processors wait on each other at every barrier.
+  omp_set_num_threads(available_threads(omp_get_max_threads()));
   int status = 0;
   try {
     status = body();
@@ -207,8 +211,8 @@ CLI::Validator integer_range(std::int64_t lo, std::int64_t hi) {
 int available_threads(int requested) {
   const int processors = omp_get_num_procs();
   if (requested <= processors) return requested;
-  warn(std::to_string(requested) + " threads asked for, but this machine has " + std::to_string(processors) +
-       " processors: using " + std::to_string(processors));
+  warn(std::to_string(requested) + " threads asked for, but this process may run on " + std::to_string(processors) +
+       " processors (its CPU affinity): using " + std::to_string(processors));
   return processors;
 }
 

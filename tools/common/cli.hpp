@@ -63,9 +63,10 @@ CLI::Validator integer_range(std::int64_t lo, std::int64_t hi);
 // "2.5", "1e-06", "1e+300": a number as it reads in a message.
 std::string readable(double v);
 
-// The threads to run: `requested`, or the machine's processors when it asks for more (said
-// once on stderr): a thread per processor is what the tools' loops use well, and libgomp
-// fails on tens of thousands.
+// The threads to run: `requested`, or the processors this process may run on (its affinity
+// mask, as omp_get_num_procs counts them) when it asks for more (said on stderr): a thread per
+// processor is what the tools' loops use well, and libgomp fails on thousands. run() applies
+// it to OMP_NUM_THREADS before a tool's body.
 int available_threads(int requested);
 
 // Thrown by a tool's body after it printed its usage (stdin is a terminal): exit status 2.
