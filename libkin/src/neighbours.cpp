@@ -106,6 +106,14 @@ void NeighbourSearch::build(const Box& box, int dim, std::span<const double> x, 
   auto& cells = cells_;
   cells = {1, 1, 1};
   for (int a = 0; a < dim; ++a) cells[a] = std::clamp(static_cast<int>(widths[a] / cutoff), 1, 1 << 20);
+  // At most a few cells a particle: 300 grains in a box 10^5 wide made 2.5 x 10^9 cells of the
+  // cutoff (4 GB of cell starts, and a 32-bit cell index past its range). Cells wider than the
+  // cutoff find the same pairs; halving the finest axis keeps them near-cubic.
+  const std::size_t most_cells = std::max<std::size_t>(64, 4 * n);
+  while (static_cast<std::size_t>(cells[0]) * cells[1] * cells[2] > most_cells) {
+    int& finest = *std::max_element(cells.begin(), cells.begin() + dim);
+    finest = (finest + 1) / 2;
+  }
   const std::size_t ncells = static_cast<std::size_t>(cells[0]) * cells[1] * cells[2];
 
   // Wrapped positions, the wrap count along b, and the cell of each particle.

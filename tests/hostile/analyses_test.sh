@@ -58,6 +58,12 @@ if [ -z "${ASAN_OPTIONS:-}" ]; then
   expect_stderr "kin-corr: error: na.xyz: frame 0: the correlation of 200 grains at 100001 separations needs 160 MB, more than the 123 MB this process may have (ulimit)"
   expect_status 2 bash -c "ulimit -v 400000; exec \"$TOOLS/kin-rev\" -q -c vx --widths 1e-3 --frames 0 s.dump"
   expect_stderr_has "kin-rev: error: s.dump: frame 0: REV cells of side 0.001 needs"
+  # Issue 22, item 30: neighbour cells bounded by the grains, not the box: 300 grains in a box
+  # 10^5 wide took 19.5 GB (cells of the cutoff); now a few MB, run under a 500 MB limit.
+  awk 'BEGIN { srand(3); print "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n300\nITEM: BOX BOUNDS pp pp pp\n0 100000\n0 100000\n-0.5 0.5\nITEM: ATOMS id type x y vx vy radius"
+    for (i = 1; i <= 300; i++) printf "%d 1 %.6f %.6f %.4f %.4f 0.5\n", i, rand() * 1e5, rand() * 1e5, rand(), rand() }' > sparse.dump
+  expect_status 0 bash -c "ulimit -v 500000; exec \"$TOOLS/kin-gradient\" --gdot 0 sparse.dump"
+  expect_stderr_has "grains 300, NaN: 300 with too few neighbours"
 fi
 
 # 17. A run that fails leaves no output: nothing on stdout, no file.

@@ -72,6 +72,32 @@ INSTANTIATE_TEST_SUITE_P(Boxes, Neighbours,
                                            Case{2, 0.3, 0.45}, Case{2, -0.45, 0.49}, Case{3, 0.0, 0.0},
                                            Case{3, 0.45, 0.0}, Case{3, -0.3, 0.0}));
 
+// A few grains in a box of many cutoffs: the cells are coarsened to a few per grain (issue 22,
+// item 30), and must find the same pairs.
+TEST(Neighbours, SparseFramesWithCoarsenedCellsEqualBruteForce) {
+  for (const int dim : {2, 3}) {
+    for (const double tilt : {0.0, 0.4, -0.3}) {
+      Frame f = test::random_grains(dim, dim == 2 ? 400 : 300, tilt, 7);
+      f.resize(20);  // the box stays: 20 grains where 300 or 400 were
+      const double cutoff = 0.2 * std::min(f.box.length(1), f.box.length(2 - (dim == 2)));
+      const double coarse = dim == 2 ? cutoff / 4 : cutoff / 2;  // cells of the cutoff would be many
+      const auto z = dim == 3 ? f.real("z") : std::span<const double>();
+      for (const double c : {coarse, cutoff}) {
+        const auto pairs = find_pairs(f.box, dim, f.real("x"), f.real("y"), z, c);
+        const auto expected = brute_force(f, c);
+        ASSERT_EQ(pairs.size(), expected.size()) << dim << "D tilt " << tilt << " cutoff " << c;
+        if (c == cutoff) EXPECT_GT(expected.size(), 0u) << "no pair to find: the test tests nothing";
+        for (const auto& p : pairs) {
+          const auto it = expected.find({p.i, p.j});
+          ASSERT_NE(it, expected.end());
+          for (int a = 0; a < 3; ++a) EXPECT_NEAR(p.dr[a], it->second.first[a], 1e-12);
+          EXPECT_EQ(p.image_b, it->second.second);
+        }
+      }
+    }
+  }
+}
+
 TEST(NeighboursWrap, PositionsOutsideTheCellCountTheirImages) {
   // j sits one box height above the cell: its image in range is one b below, so image_b is -1
   // relative to where it was given.
