@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,37 @@
 #include "kin/correlation.hpp"
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
+
+namespace {
+
+// Past half the box height a periodic box's C along y is that of the image coming back
+// (C(19.5 d) = -0.02 in a box 12.6 d high) and ell would integrate it. A --max asked for past it
+// is refused; the default 20 d is cut to it, said, and in the table. (The map's lengths stop at
+// half of each edge by themselves: its grid holds one box.)
+void cap_at_half_box(const kin::Frame& frame, double d, bool asked, bool sharded, double step, double& max,
+                     std::string& cut) {
+  if (!frame.box.periodic[1]) return;
+  const double half = frame.box.length(1) / 2.0 / d;
+  const char* edge = "Ly";
+  if (!(max > half)) return;
+  if (asked) {
+    throw kin::UsageError("--max " + kin::tools::readable(max) + " d is past half the box (" + edge +
+                          "/2 = " + kin::tools::readable(half) + " d): beyond it C is that of the periodic image");
+  }
+  if (sharded) {
+    // Each part would cut it to its own first frame's height, and the parts would not merge.
+    throw kin::UsageError("--max: the default " + kin::tools::readable(max) + " d is past half this part's box (" +
+                          edge + "/2 = " + kin::tools::readable(half) +
+                          " d): give every part of a --shard run the same --max");
+  }
+  const double last = std::floor(half / step * (1.0 + 1e-12)) * step;  // on the steps' grid
+  cut = "the default " + kin::tools::readable(max) + " d cut to " + kin::tools::readable(last) + " d, within " + edge +
+        "/2 = " + kin::tools::readable(half) + " d (ell integrates C from 0 to it)";
+  kin::tools::info("--max: " + cut);
+  max = last;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -70,6 +102,7 @@ int main(int argc, char** argv) {
                                                kin::tools::readable(kMaxSeparations) + " separations");
     }
     double d = 0.0;
+    std::string max_cut;
     std::optional<kin::CorrelationAlongY> along;
     std::shared_ptr<kin::CorrelationMap> grid;
     std::vector<double> deltas_d;
@@ -78,8 +111,11 @@ int main(int argc, char** argv) {
     int dim = 0;
     input.columns = {column, "radius"};  // (positions are always read, z of 3D frames too)
     kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) {
+      kin::tools::require_column(frame, column, input);  // before the notes of the first frame
       if (d == 0.0) {
         d = kin::tools::resolve_diameter(frame, diameter);
+        frame.box.require_shear_axes();
+        if (!map) cap_at_half_box(frame, d, app.count("--max") > 0, !input.shard.whole(), step, max, max_cut);
         if (map) {
           if (!cells.empty() && static_cast<int>(cells.size()) != frame.dim) {
             throw CLI::ValidationError("--grid-cells", "gives " + std::to_string(cells.size()) + " counts for " +
@@ -98,12 +134,11 @@ int main(int argc, char** argv) {
           along.emplace(deltas, width * d);
         }
       }
-      kin::tools::require_column(frame, column, input);
       if (dim == 0) dim = frame.dim;
       if (frame.dim != dim) {
         throw kin::Error("the frame is " + std::to_string(frame.dim) + "D, the first was " + std::to_string(dim) + "D");
       }
-      frame.box.require_xy_shear();  // C along y is along the gradient of kin's shear
+      frame.box.require_shear_axes();  // C along y is along the gradient of kin's shear
       if (grid) {
         grid->add(frame, column);
       } else {
@@ -116,6 +151,7 @@ int main(int argc, char** argv) {
     result.diameter = d;
     result.width = width;
     result.max = max;
+    result.max_cut = max_cut;
     result.spacing = spacing;
     result.frames = frames;
     if (grid) {

@@ -1,5 +1,7 @@
 // kin-rev: REV curves <sigma>(W) and the REV size W0 (the paper's section V).
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,6 +48,42 @@ std::vector<double> parse_numbers(const std::string& option, const std::string& 
   }
   if (out.empty()) throw CLI::ValidationError(option, "no values");
   return out;
+}
+
+// Exact cells of side W need W <= every edge of the box: a width past that has no whole cell and
+// its curve is NaN (and W0, normalised by the largest width, with it). Asked for: refused with
+// the box's size; the default 2:40:1 on a smaller box (a 12.6 d 3D box): cut to what fits, said.
+void fit_widths_to_box(const kin::Frame& frame, kin::tools::RevResult& result, std::vector<double>& widths_d,
+                       bool default_widths, const std::string& width_list, bool sharded) {
+  double fits = std::numeric_limits<double>::infinity();
+  std::string size;
+  for (int a = 0; a < frame.dim; ++a) {
+    const double edge = frame.box.length(a) / result.diameter;
+    fits = std::min(fits, edge);
+    size += (a ? " x " : "") + kin::tools::readable(edge);
+  }
+  size += " d";
+  std::vector<double> kept;
+  for (const double w : widths_d) {
+    if (w <= fits) kept.push_back(w);
+  }
+  if (kept.size() == widths_d.size()) return;
+  const double too_big = *std::max_element(widths_d.begin(), widths_d.end());
+  if (sharded && default_widths && !kept.empty()) {
+    // Each part would cut them to its own first frame's box, and the parts would not merge.
+    throw kin::UsageError("--widths: the default " + width_list + " reaches past this part's box (" + size +
+                          "): give every part of a --shard run the same --widths (at most " +
+                          kin::tools::readable(fits) + " d here)");
+  }
+  if (!default_widths || kept.empty()) {
+    throw kin::UsageError("--widths: W = " + kin::tools::readable(too_big) + " d has no whole cell in the box (" +
+                          size + "): the largest width that fits is " + kin::tools::readable(fits) +
+                          " d (or --partial, or --cells tiled)");
+  }
+  result.widths_cut =
+      "the default " + width_list + " cut to W <= " + kin::tools::readable(kept.back()) + " d: the box is " + size;
+  kin::tools::info("widths: " + result.widths_cut + " (the normalisation is <sigma> at the largest width kept)");
+  widths_d = kept;
 }
 
 }  // namespace
@@ -104,16 +142,21 @@ int main(int argc, char** argv) {
                                       "with >= 2 grains"
                                     : "exact: side W from the lower corner, the strip dropped, those with >= 2 grains";
     if (column_list.empty()) throw CLI::ValidationError("--columns", "give the columns to take the REV curves of");
-    const auto widths_d = parse_numbers("--widths", width_list);
+    auto widths_d = parse_numbers("--widths", width_list);
+    const bool default_widths = app.count("--widths") == 0;
     std::vector<kin::RevAccumulator> acc;
     std::vector<std::string> names = kin::tools::column_list("--columns", column_list);
     input.columns = names;
     input.columns.push_back("radius");
     int dim = 0;
     kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) {
+      for (const auto& name : names) kin::tools::require_column(frame, name, input);  // before the notes
       if (acc.empty()) {
         result.diameter = kin::tools::resolve_diameter(frame, diameter);
         dim = frame.dim;
+        if (options.cells == kin::RevCells::Exact && !options.keep_partial) {
+          fit_widths_to_box(frame, result, widths_d, default_widths, width_list, !input.shard.whole());
+        }
         std::vector<double> widths;
         for (const double w : widths_d) widths.push_back(w * result.diameter);
         for (std::size_t k = 0; k < names.size(); ++k) acc.emplace_back(widths, options);

@@ -5,9 +5,10 @@
 # (kin's --shard, by stride); kin-merge adds the N parts' tables up into OUT's of all frames.
 #
 # Every setting that a merge needs the same in each part is fixed here: the PDF's range (the
-# default of each part's own min:max would give each part other bins), the REV widths, and
-# the correlation map's grid (the box height changes from frame to frame in a
-# pressure-controlled flow, so each part's first frame would give another grid).
+# default of each part's own min:max would give each part other bins), the REV widths, the
+# largest separation of C along y, and the correlation map's grid (the box height changes from
+# frame to frame in a pressure-controlled flow, so each part's first frame would give another
+# grid, or cut the default widths and separations to another height).
 set -euo pipefail
 if [ $# -lt 2 ] || [ $# -gt 3 ]; then
   echo "usage: analyse.sh FLOW OUT [K/N]" >&2
@@ -23,9 +24,10 @@ range=${PDF_RANGE:--1:1}
 read -r -a units <<< "${PDF_UNITS:---units inertial}"
 widths=${REV_WIDTHS:-2:40:1}
 grid_cells=${GRID_CELLS:-64,64}
+corr_max=${CORR_MAX:-20}
 mkdir -p "$out"
 "${tools}kin-pdf" -q "${shard[@]}" -c dvy,eps_s,w,eps_v --bins 80 --range "$range" "${units[@]}" "$flow" > "$out/pdf.tsv"
 "${tools}kin-rev" -q "${shard[@]}" -c eps_s,w,eps_v,dvy --widths "$widths" --threshold 0.95,0.9 "$flow" > "$out/rev.tsv"
-"${tools}kin-corr" -q "${shard[@]}" -c dvy "$flow" > "$out/corr.tsv"
+"${tools}kin-corr" -q "${shard[@]}" -c dvy --max "$corr_max" "$flow" > "$out/corr.tsv"
 "${tools}kin-corr" -q "${shard[@]}" -c dvy --map --grid-cells "$grid_cells" "$flow" > "$out/corrmap.tsv"
 "${tools}kin-zones" -q "${shard[@]}" -c eps_s,w,eps_v --report "$out/zones.tsv" --report-only "$flow"

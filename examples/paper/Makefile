@@ -117,7 +117,7 @@ $(OUT)/I%/rev_tiled.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-rev
 
 # C(Delta) of v_y along y and its length (Fig. 9).
 $(OUT)/I%/corr.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-corr
-	$(TOOLS)/kin-corr -q -c dvy $< > $@
+	$(TOOLS)/kin-corr -q -c dvy --max $(CORR_MAX) $< > $@
 
 # The same analyses on each block of frames (one bin: the moments are what the errors need);
 # summarize.sh takes the errors from them with kin-blocks.
@@ -128,7 +128,7 @@ $(OUT)/I%/blocks/done: $(OUT)/I%/flow.xyz $(OUT)/I%/$(RUN) $(TOOLS)/kin-pdf $(TO
 	  $(TOOLS)/kin-pdf -q $$part $(PDF_OPTIONS) --bins 1 $< > $(@D)/pdf.$$k.tsv && \
 	  $(TOOLS)/kin-pairs -q $$part $(SHEAR) $(@D)/../$(RUN) | $(TOOLS)/kin-pdf -q $(PAIR_PDF_OPTIONS) --bins 1 > $(@D)/pairs.$$k.tsv && \
 	  $(TOOLS)/kin-rev -q $$part -c eps_s,w,eps_v,dvy $(REV_OPTIONS) $< > $(@D)/rev.$$k.tsv && \
-	  $(TOOLS)/kin-corr -q $$part -c dvy $< > $(@D)/corr.$$k.tsv || exit 1; \
+	  $(TOOLS)/kin-corr -q $$part -c dvy --max $(CORR_MAX) $< > $(@D)/corr.$$k.tsv || exit 1; \
 	done
 	touch $@
 

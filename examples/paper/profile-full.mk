@@ -7,6 +7,7 @@ PRESHEAR = 5
 STRAIN   = 15
 EVERY    = 0.05
 WIDTHS   = 2:40:1
+CORR_MAX = 20
 # 6 blocks of 50 frames (2.5 strains each)
 BLOCKS   = 6
 # 25 steps per contact time, half kin-shear's default: the runs add up to 2.9 x 10^11

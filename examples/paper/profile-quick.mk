@@ -11,5 +11,6 @@ PRESHEAR = 3
 STRAIN   = 3
 EVERY    = 0.05
 WIDTHS   = 2:40:1
+CORR_MAX = 20
 # 6 blocks of 10 frames (half a strain each)
 BLOCKS   = 6

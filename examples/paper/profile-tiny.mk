@@ -7,4 +7,6 @@ PRESHEAR = 1
 STRAIN   = 1
 EVERY    = 0.1
 WIDTHS   = 2:8:1
+# C along y to 8 d: the box is about 20 d high, and past Ly/2 C is the periodic image's
+CORR_MAX = 8
 BLOCKS   = 5

@@ -109,6 +109,14 @@ void Box::require_xy_shear() const {
               "for a shear in xz)");
 }
 
+void Box::require_shear_axes() const {
+  const char* tilt = yz != 0.0 ? "yz" : xz != 0.0 && xy == 0.0 ? "xz" : nullptr;
+  if (tilt == nullptr) return;
+  throw Error(std::string("the box is tilted in ") + tilt + " (a shear in " + tilt +
+              "?): kin's shear is flow x, gradient y; bring the run to kin's axes first "
+              "(kin-convert --axes x,z,y for a shear in xz)");
+}
+
 bool operator==(const Box& a, const Box& b) {
   return a.lo == b.lo && a.lengths == b.lengths && a.xy == b.xy && a.xz == b.xz && a.yz == b.yz &&
          a.periodic == b.periodic && a.sheared == b.sheared && a.shear_rate == b.shear_rate;

@@ -6,7 +6,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../tools/lib.sh"
 command -v parallel > /dev/null || { echo "skipped: needs GNU parallel"; exit 77; }
 cd "$work"
-export KIN_TOOLS=$TOOLS REV_WIDTHS=2:8:1 GRID_CELLS=40,40
+export KIN_TOOLS=$TOOLS REV_WIDTHS=2:8:1 GRID_CELLS=40,40 CORR_MAX=8
 "$TOOLS/kin-shear" -q -I 0.1 -N 400 -L 20 --preshear 0.5 --strain 1.1 --every 0.1 -o - |
   "$TOOLS/kin-nonaffine" -q | "$TOOLS/kin-gradient" -q -o flow.xyz
 # A second flow of other frames (another inertial number, 7 frames): a part merged into the

@@ -10,7 +10,7 @@ source "$here/slurm_cluster.sh"
 cluster_usable || { echo "skipped: needs root, munged, slurmctld, slurmd and sbatch"; exit 77; }
 trap 'cluster_stop; rm -rf "$work"' EXIT
 cd "$work"
-export KIN_TOOLS=$TOOLS REV_WIDTHS=2:8:1 GRID_CELLS=40,40
+export KIN_TOOLS=$TOOLS REV_WIDTHS=2:8:1 GRID_CELLS=40,40 CORR_MAX=8
 "$TOOLS/kin-shear" -q -I 0.1 -N 400 -L 20 --preshear 0.5 --strain 1.1 --every 0.1 -o - |
   "$TOOLS/kin-nonaffine" -q | "$TOOLS/kin-gradient" -q -o flow.xyz
 # A second flow of other frames (another inertial number, 7 frames): a task that analysed or

@@ -54,7 +54,7 @@ expect_stderr "kin-convert: error: s.xyz: frame 0: no column 'nosuch' in the fra
 # that passes the data checks).
 # (Not under AddressSanitizer, whose shadow memory alone is past any such limit.)
 if [ -z "${ASAN_OPTIONS:-}" ]; then
-  expect_status 1 bash -c "ulimit -v 120000; exec \"$TOOLS/kin-corr\" -q -c dvy --max 20 --step 0.0002 na.xyz"
+  expect_status 1 bash -c "ulimit -v 120000; exec \"$TOOLS/kin-corr\" -q -c dvy --max 8 --step 0.00008 na.xyz"
   expect_stderr "kin-corr: error: na.xyz: frame 0: the correlation of 200 grains at 100001 separations needs 160 MB, more than the 123 MB this process may have (ulimit)"
   expect_status 2 bash -c "ulimit -v 400000; exec \"$TOOLS/kin-rev\" -q -c vx --widths 1e-3 --frames 0 s.dump"
   expect_stderr_has "kin-rev: error: s.dump: frame 0: REV cells of side 0.001 needs"
@@ -77,4 +77,27 @@ expect_stderr "kin-zones: error: nodir/r.tsv: cannot create: No such file or dir
 [ ! -e z.xyz ] && pass || fail "kin-zones wrote z.xyz, then failed"
 expect_status 1 "$TOOLS/kin-rev" -c eps_s,nosuch g.xyz
 expect_no_stdout
+# Issue 22, items 23-25: widths with no whole cell, separations past half the box, a shear in xz.
+# (s.xyz's box is 12.08 x 16.96 d.)
+expect_status 2 "$TOOLS/kin-rev" -c vx --widths 2:40:1 s.xyz
+expect_stderr "kin-rev: error: s.xyz: frame 0: --widths: W = 40 d has no whole cell in the box (12.0799 x 16.9553 d): the largest width that fits is 12.0799 d (or --partial, or --cells tiled)"
+expect_status 0 "$TOOLS/kin-rev" -c vx s.xyz
+expect_stderr "kin-rev: widths: the default 2:40:1 cut to W <= 12 d: the box is 12.0799 x 16.9553 d (the normalisation is <sigma> at the largest width kept)"
+grep -qx '# widths_cut=the default 2:40:1 cut to W <= 12 d: the box is 12.0799 x 16.9553 d' "$work/out" && pass || fail "the table does not say the widths were cut"
+awk -F'\t' '$1 == "vx" { last = $2; if ($3 == "nan") bad = 1 } END { exit !(last == 12 && !bad) }' "$work/out" && pass ||
+  fail "kin-rev's default widths: rows past the box or NaN: $(grep -v '^#' "$work/out" | tail -2)"
+grep -q '^# vx.W0_0.95=[0-9]' "$work/out" && pass || fail "no W0 from the cut widths: $(grep W0 "$work/out")"
+expect_status 2 "$TOOLS/kin-rev" -c vx --shard 1/2 s.xyz
+expect_stderr_has "give every part of a --shard run the same --widths"
+expect_status 0 "$TOOLS/kin-corr" -c dvy na.xyz
+expect_stderr "kin-corr: --max: the default 20 d cut to 8 d, within Ly/2 = 8.47764 d (ell integrates C from 0 to it)"
+grep -qx '# max=8' "$work/out" && grep -q '^# max_cut=' "$work/out" && pass || fail "kin-corr's table does not say max was cut"
+[ "$(grep -v '^#' "$work/out" | tail -1 | cut -f1)" = 8 ] && pass || fail "C along y past Ly/2: $(tail -1 "$work/out")"
+expect_status 2 "$TOOLS/kin-corr" -c dvy --max 10 na.xyz
+expect_stderr "kin-corr: error: na.xyz: frame 0: --max 10 d is past half the box (Ly/2 = 8.47764 d): beyond it C is that of the periodic image"
+awk 'BEGIN { srand(5); print "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n100\nITEM: BOX BOUNDS xy xz yz pp pp pp\n0 13 0\n0 10 2.5\n0 10 0\nITEM: ATOMS id type x y z vx vy vz radius"
+  for (i = 1; i <= 100; i++) printf "%d 1 %.6f %.6f %.6f %.4f %.4f %.4f 0.5\n", i, rand() * 10, rand() * 10, rand() * 10, rand(), rand(), rand() }' > xz.dump
+expect_status 1 "$TOOLS/kin-corr" -c vz --max 4 xz.dump
+expect_stderr "kin-corr: error: xz.dump: frame 0: the box is tilted in xz (a shear in xz?): kin's shear is flow x, gradient y; bring the run to kin's axes first (kin-convert --axes x,z,y for a shear in xz)"
+expect_status 0 bash -o pipefail -c "'$TOOLS/kin-convert' -q --axes x,z,y xz.dump - | '$TOOLS/kin-corr' -q -c vz --max 4"
 finish

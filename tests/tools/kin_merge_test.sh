@@ -93,8 +93,8 @@ expect_stderr "kin-merge: error: auto2.tsv: a table made without --range has bin
 table rev.tsv kin-rev -c eps_s --widths 2:4:1
 expect_status 1 "$TOOLS/kin-merge" p1.tsv rev.tsv
 expect_stderr "kin-merge: error: rev.tsv: a kin-rev table, the first is a kin-pdf table"
-table c1.tsv kin-corr -c dvy --shard 1/2
-table c2.tsv kin-corr -c dvy --width 2 --shard 2/2
+table c1.tsv kin-corr -c dvy --max 10 --shard 1/2
+table c2.tsv kin-corr -c dvy --max 10 --width 2 --shard 2/2
 expect_status 1 "$TOOLS/kin-merge" c1.tsv c2.tsv
 expect_stderr "kin-merge: error: c2.tsv: coarse_graining differs: 2 here, 1 in the first table"
 table m1.tsv kin-corr -c dvy --map --shard 1/3
@@ -121,7 +121,7 @@ expect_stderr "kin-corr: error: --grid-cells: is for --map"
 # the same bytes as merging each table alone.
 mkdir -p part1 part2
 gzip -c p1.tsv > part1/pdf.tsv.gz && cp c1.tsv part1/corr.tsv && table part1/corrmap.tsv kin-corr -c dvy --map --shard 1/2
-cp p2.tsv.gz part2/pdf.tsv.gz && table part2/corr.tsv kin-corr -c dvy --shard 2/2 &&
+cp p2.tsv.gz part2/pdf.tsv.gz && table part2/corr.tsv kin-corr -c dvy --max 10 --shard 2/2 &&
   table part2/corrmap.tsv kin-corr -c dvy --map --shard 2/2
 expect_status 0 "$TOOLS/kin-merge" -q --into merged part1 part2
 for name in pdf.tsv.gz corr.tsv corrmap.tsv; do

@@ -35,7 +35,7 @@ expect_stderr "kin-nonaffine: error: --gdot: 'fast' is neither a finite number n
 expect_status 1 "$TOOLS/kin-pdf" -c vx --units inertial sheared.xyz
 expect_stderr "kin-pdf: error: sheared.xyz: frame 0: inertial units need the density: give --density or put density in the frames' metadata"
 expect_status 1 "$TOOLS/kin-fit" -x vx -y vy sheared.xyz
-expect_stderr "kin-fit: error: power-law fit needs positive x and y; point 2 is (0.03, -0.01)"
+expect_stderr "kin-fit: error: sheared.xyz: frame 0: row 2: (vx, vy) = (0.03, -0.01): a power law needs positive, finite x and y"
 for t in kin-nonaffine kin-gradient kin-pairs kin-pdf kin-fit; do
   expect_status 0 "$TOOLS/$t" --help
 done

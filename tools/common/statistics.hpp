@@ -66,6 +66,7 @@ struct RevResult {
   std::string cells;               // how cells were laid, as the table says it
   std::vector<double> thresholds;  // for W0
   std::string threshold_text;      // as given (0.95,0.9)
+  std::string widths_cut;          // when the default widths were cut to the box: how ("" when not)
 
   void write(TableWriter& table) const;
   static RevResult read(const Table& table);
@@ -78,6 +79,7 @@ struct CorrResult {
   double diameter = 0.0;
   double width = 1.0;    // coarse-graining length, in d
   double max = 20.0;     // largest separation, in d (the map's lengths go up to it)
+  std::string max_cut;   // when the default max was cut to half the box: how ("" when not)
   double spacing = 0.5;  // the map's grid, in d
   std::int64_t frames = 0;
   std::optional<CorrelationAlongY> along;  // separations and width in d

@@ -87,6 +87,10 @@ struct Box {
   // displaced along the gradient) or in xz alone (a shear in xz). A static tilt xz beside the
   // shear's xy is fine: images across z are displaced along the flow and move with it.
   void require_xy_shear() const;
+  // The same for analyses along kin's shear axes that need no shear rate (C along y, the
+  // correlation map): a box tilted in yz, or in xz alone, is refused even when no shear rate is
+  // known — a LAMMPS dump of a shear in xz carries none, and is such a box.
+  void require_shear_axes() const;
 };
 
 bool operator==(const Box& a, const Box& b);

@@ -24,6 +24,7 @@ void CorrResult::write(TableWriter& table) const {
   table.meta("diameter", diameter);
   table.meta("coarse_graining", width);
   table.meta("max", max);
+  if (!max_cut.empty()) table.meta("max_cut", max_cut);
   table.meta("frames", frames);
   const double d = diameter;
   if (map) {
@@ -82,6 +83,7 @@ CorrResult CorrResult::read(const Table& t) {
   r.diameter = t.meta_number("diameter");
   r.width = t.meta_number("coarse_graining");
   r.max = t.meta_number("max");
+  if (const auto* cut = t.meta.find("max_cut")) r.max_cut = *cut;
   r.frames = static_cast<std::int64_t>(t.meta_number("frames"));
   if (t.meta.has("grid")) {
     r.spacing = t.meta_number("grid_spacing");
@@ -131,6 +133,11 @@ void CorrResult::merge(const CorrResult& o) {
   require_same("column", o.column, column);
   require_same("diameter", format_number(o.diameter), format_number(diameter));
   require_same("coarse_graining", format_number(o.width), format_number(width));
+  if (o.max != max && (!o.max_cut.empty() || !max_cut.empty())) {
+    throw Error("max differs: " + format_number(o.max) + " here, " + format_number(max) +
+                " in the first table (the default --max was cut to each part's half box: give every part the same "
+                "--max)");
+  }
   require_same("max", format_number(o.max), format_number(max));
   if (map) {
     require_same("grid_spacing", format_number(o.spacing), format_number(spacing));

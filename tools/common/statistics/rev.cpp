@@ -17,6 +17,7 @@ void RevResult::write(TableWriter& table) const {
   table.meta("dimension", static_cast<std::int64_t>(dimension));
   table.meta("cells", cells);
   table.meta("thresholds", threshold_text);
+  if (!widths_cut.empty()) table.meta("widths_cut", widths_cut);
   for (const auto& e : entries) {
     const auto& r = e.curve;
     std::vector<double> mean(r.widths.size());
@@ -64,6 +65,7 @@ RevResult RevResult::read(const Table& t) {
   r.dimension = static_cast<int>(t.meta_number("dimension"));
   r.cells = t.meta_text("cells");
   r.threshold_text = t.meta_text("thresholds");
+  if (const auto* cut = t.meta.find("widths_cut")) r.widths_cut = *cut;
   for (const auto& item : split_list(r.threshold_text)) {
     const auto v = parse_double(item);
     if (!v) throw Error("threshold '" + item + "' is not a number");
