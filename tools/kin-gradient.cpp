@@ -40,10 +40,17 @@ int main(int argc, char** argv) {
     std::vector<kin::VelocityGradient> gradients;  // one per thread (each keeps its buffers)
     for (int t = 0; t < kin::tools::filter_threads(); ++t) gradients.emplace_back(options);
     std::atomic<std::size_t> grains = 0, too_few = 0, singular = 0, nan_velocities = 0;
+    std::atomic<bool> said = false;
     kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) {
       kin::tools::resolve_shear_rate(frame, gdot, false);
       auto& gradient = gradients[static_cast<std::size_t>(kin::tools::filter_thread())];
-      const auto counts = gradient.apply(frame, kin::tools::resolve_cutoff(frame, neighbours));
+      const double cutoff = kin::tools::resolve_cutoff(frame, neighbours);
+      if (verbosity.verbose && !said.exchange(true)) {
+        kin::tools::info(kin::tools::describe_cutoff(frame, neighbours) + ", at least " +
+                         std::to_string(options.min_neighbours) + " neighbours, eigenvalue ratio above " +
+                         kin::tools::readable(options.min_eigen_ratio));
+      }
+      const auto counts = gradient.apply(frame, cutoff);
       grains += counts.grains;
       too_few += counts.too_few_neighbours;
       singular += counts.near_singular;

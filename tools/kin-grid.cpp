@@ -16,14 +16,17 @@
 
 namespace {
 
-// --slab z=A:B, in d.
-std::pair<double, double> parse_slab(const std::string& text) {
+// --slab AXIS=A:B (x, y or z), in d.
+kin::Slab parse_slab(const std::string& text) {
   const auto colon = text.find(':');
-  if (text.substr(0, 2) == "z=" && colon != std::string::npos) {
+  if (text.size() > 2 && text[1] == '=' && std::string_view("xyz").find(text[0]) != std::string_view::npos &&
+      colon != std::string::npos) {
     const auto a = kin::parse_double(text.substr(2, colon - 2)), b = kin::parse_double(text.substr(colon + 1));
-    if (a && b && std::isfinite(*a) && std::isfinite(*b) && *a < *b) return {*a, *b};
+    if (a && b && std::isfinite(*a) && std::isfinite(*b) && *a < *b) {
+      return {static_cast<int>(std::string_view("xyz").find(text[0])), *a, *b};
+    }
   }
-  throw CLI::ValidationError("--slab", "expected z=A:B with A < B (in d), got '" + text + "'");
+  throw CLI::ValidationError("--slab", "expected AXIS=A:B (AXIS x, y or z) with A < B (in d), got '" + text + "'");
 }
 
 }  // namespace
@@ -33,7 +36,8 @@ int main(int argc, char** argv) {
       "Average a column over the grains of each cell of a regular lab grid of cells about SIZE across (n = max(1, "
       "round(L/SIZE)) per edge) over the box's cuboid [lo, lo + L) (a unit cell of the lattice whatever the tilt: "
       "grains of a tilted or Lees-Edwards box are taken through their images into it). 2D frames, or 3D frames "
-      "with --slab z=A:B (the grains with A <= z < B, in d): a table of x y (cell centre, in d) value count, one "
+      "with --slab AXIS=A:B (the grains with A <= AXIS < B, in d; z=A:B gives an x-y map, y=A:B an x-z one): a "
+      "table of the two other axes' cell centres (x y, or x z, or y z, in d), value and count, one "
       "line a cell, a blank line after each row of cells and two between frames (gnuplot's index); draw with "
       "plot 'grid.tsv' using 2:3:4 with image. 3D frames with -o FILE.vti: the whole 3D field as VTK image "
       "data for ParaView (point data at the cells' centres: the column's mean and the count; one file per frame, "
@@ -47,14 +51,14 @@ int main(int argc, char** argv) {
   kin::tools::add_frame_input(app, input);
   app.add_option("-c,--column", column, "The column to map")->required();
   app.add_option("--cell", cell, "Cell size, in d")->capture_default_str()->check(kin::tools::positive());
-  app.add_option("--slab", slab_text, "3D frames: average the slab z=A:B (in d) to a 2D grid");
+  app.add_option("--slab", slab_text, "3D frames: average the slab AXIS=A:B (in d, AXIS x, y or z) to a 2D grid");
   app.add_option("-o,--output", output, "Where the grid goes: '-' (a table on stdout) or FILE.vti (3D frames)");
   kin::tools::declare_output(app, "-o", output);
   kin::tools::add_diameter_option(app, diameter);
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
-    std::optional<std::pair<double, double>> slab_d;
-    if (!slab_text.empty()) slab_d = parse_slab(slab_text);
+    std::optional<kin::Slab> slab_d;
+    if (app.count("--slab") > 0) slab_d = parse_slab(slab_text);  // an empty one is refused, not ignored
     const bool image = output != "-";
     if (image && (output.size() < 4 || output.substr(output.size() - 4) != ".vti")) {
       throw CLI::ValidationError("--output", "'" + output + "' is not a .vti file (or '-' for a table)");
@@ -76,11 +80,12 @@ int main(int argc, char** argv) {
       const double d = kin::tools::resolve_diameter(frame, diameter);
       if (frame.dim == 3 && !slab_d && !image) {
         throw CLI::ValidationError("--slab",
-                                   "3D frames: give --slab z=A:B for a 2D grid, or -o FILE.vti for the 3D field");
+                                   "3D frames: give --slab z=A:B (or x=, y=) for a 2D grid, or -o FILE.vti for the 3D "
+                                   "field");
       }
       if (image && frame.dim != 3) throw kin::Error("a 2D frame: -o FILE.vti is for 3D frames; drop -o for a table");
-      std::optional<std::pair<double, double>> slab;
-      if (slab_d) slab = std::pair{slab_d->first * d, slab_d->second * d};
+      std::optional<kin::Slab> slab;
+      if (slab_d) slab = kin::Slab{slab_d->axis, slab_d->lo * d, slab_d->hi * d};
       const kin::GridAverage g = kin::grid_average(frame, column, cell * d, slab);
       if (image) {
         kin::formats::VtkImage im;
@@ -105,8 +110,8 @@ int main(int argc, char** argv) {
       }
       if (frames++ == 0) {
         table->columns({{"frame", kin::ColumnType::Integer},
-                        {"x", kin::ColumnType::Real},
-                        {"y", kin::ColumnType::Real},
+                        {std::string(1, "xyz"[g.axes[0]]), kin::ColumnType::Real},
+                        {std::string(1, "xyz"[g.axes[1]]), kin::ColumnType::Real},
                         {column, kin::ColumnType::Real},
                         {"count", kin::ColumnType::Integer}});
       } else {
@@ -116,7 +121,8 @@ int main(int argc, char** argv) {
       for (int j = 0; j < g.n[1]; ++j) {
         for (int i = 0; i < g.n[0]; ++i) {
           const kin::Vec3 c = g.centre(i, j);
-          table->cell(index).cell(c[0] / d).cell(c[1] / d).cell(g.mean(i, j)).cell(g.count[g.index(i, j, 0)]);
+          table->cell(index).cell(c[g.axes[0]] / d).cell(c[g.axes[1]] / d).cell(g.mean(i, j));
+          table->cell(g.count[g.index(i, j, 0)]);
           table->end_row();
         }
         table->blank_line();  // and one between rows of cells ('with image', 'splot')

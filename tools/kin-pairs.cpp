@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
       const double cut = kin::tools::resolve_cutoff(frame, neighbours);
       const bool three = frame.dim == 3;
       if (!started) {
+        if (verbosity.verbose) kin::tools::info(kin::tools::describe_cutoff(frame, neighbours));
         table.meta("cutoff", cut);
         // d for --units inertial downstream, when it is known (the cutoff may have been given).
         const auto d = neighbours.diameter ? neighbours.diameter : kin::mean_diameter(frame);

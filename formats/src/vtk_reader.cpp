@@ -211,6 +211,7 @@ class VtkReader : public Reader {
     const auto doc = index_ == 0 && first_ ? std::move(first_) : load(e.path, path_);
     z_components_.clear();
     reading_.clear();  // what an error left
+    file_has_ids_ = false;
     read_dataset(*doc, e.path, frame);
     // What kin writes as field data (others' writers too: TimeValue is VTK's own name).
     const auto time = frame.meta.number("TimeValue"), step = frame.meta.number("step");
@@ -324,6 +325,8 @@ class VtkReader : public Reader {
         throw Error(path + ": DataArray '" + printable(info.name) + "' has a bad NumberOfComponents");
       if (info.type == "String") continue;  // text arrays are not read (their layout is ascii only)
       const Mapping m = map_array(info.name, info.components);
+      // Whether the file has ids, even when they are not read (a tool's column selection).
+      file_has_ids_ = file_has_ids_ || std::find(m.columns.begin(), m.columns.end(), "id") != m.columns.end();
       if (std::none_of(m.columns.begin(), m.columns.end(), [&](const std::string& c) { return keeps(c); })) continue;
       for (const auto& c : m.columns) {
         if (frame.has(c)) throw Error(path + ": two arrays give column '" + c + "' ('" + printable(info.name) + "')");
@@ -437,7 +440,7 @@ class VtkReader : public Reader {
     if (!frame.has("id")) {
       auto id = frame.add_integer("id");
       for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(i + 1);
-      note("no ids in the file: ids are the points' order in it, from 1");
+      if (!file_has_ids_) note("no ids in the file: ids are the points' order in it, from 1");
     }
     if (float32_positions_) {
       if (warnings_.empty()) {
@@ -551,6 +554,7 @@ class VtkReader : public Reader {
   bool float32_positions_ = false;
   std::vector<std::string> z_components_;  // the columns of vectors' z components
   std::vector<std::string> reading_;       // the parallel files being read, outermost first
+  bool file_has_ids_ = false;              // the frame's data had an id array (read or not)
   std::vector<std::string> notes_, warnings_;
 };
 

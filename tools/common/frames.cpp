@@ -351,6 +351,17 @@ double resolve_cutoff(const Frame& frame, const NeighbourOptions& o) {
   return o.cutoff ? *o.cutoff : 2.0 * resolve_diameter(frame, o.diameter);
 }
 
+std::string describe_cutoff(const Frame& frame, const NeighbourOptions& o) {
+  if (o.cutoff && !o.diameter && !mean_diameter(frame)) return "cutoff " + format_number(*o.cutoff) + " (--cutoff)";
+  const double d = resolve_diameter(frame, o.diameter);
+  const std::string from = o.diameter                                ? "--diameter"
+                           : frame.has("radius") && frame.size() > 0 ? "the mean of the radius column"
+                                                                     : "the frames' mean_diameter";
+  const std::string cutoff =
+      o.cutoff ? format_number(*o.cutoff) + " (--cutoff)" : format_number(2.0 * d) + " (2 d, the default)";
+  return "cutoff " + cutoff + ", d = " + format_number(d) + " (" + from + ")";
+}
+
 double resolve_diameter(const Frame& frame, std::optional<double> option) {
   if (option) return *option;
   if (const auto d = mean_diameter(frame)) {

@@ -114,6 +114,9 @@ struct NeighbourOptions {
 };
 void add_neighbour_options(CLI::App& app, NeighbourOptions& options);
 double resolve_cutoff(const Frame& frame, const NeighbourOptions& options);
+// What resolve_cutoff and resolve_diameter chose and from where, for -v: "cutoff 2 (2 d), d = 1
+// (the mean of the radius column)".
+std::string describe_cutoff(const Frame& frame, const NeighbourOptions& options);
 
 // Throws "no column 'NAME'" unless the frame has the column (the frame loops say where).
 void require_column(const Frame& frame, const std::string& name, const FrameInput& input);

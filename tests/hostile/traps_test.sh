@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# 3D and VTK traps (issue 22, items 26-29): notes that say what is so, columns named as users
+# read them, every resolved default stated.
+TOOLS=$1
+source "$(dirname "$0")/lib.sh"
+
+# 27. A .pvd whose pieces have ids: no "no ids" note from the tools that read few columns.
+"$TOOLS/kin-convert" -q s.xyz p.pvd
+for tool in "kin-pdf -c vx" "kin-rev -c vx --widths 2:4:1" "kin-corr -c vx --max 4" "kin-zones -c vx --report - --report-only"; do
+  expect_status 0 $TOOLS/$tool p.pvd
+  grep -q "no ids" "$work/err" && fail "$tool says 'no ids' of a .pvd with ids: $(cat "$work/err")" || pass
+done
+"$TOOLS/kin-convert" -q --columns x,y,vx,vy s.xyz noid.pvd
+expect_status 0 "$TOOLS/kin-pdf" -c vx noid.pvd
+expect_stderr_has "no ids in the file: ids are the points' order in it, from 1"
+# 29. -v states the resolved defaults; a slab along any axis; an empty or outside slab refused.
+expect_status 0 "$TOOLS/kin-gradient" -v s.xyz -o g.xyz
+expect_stderr_has "kin-gradient: cutoff 1.9867710889113843 (2 d, the default), d = 0.9933855444556922 (the mean of the radius column), at least 3 neighbours"
+expect_status 0 "$TOOLS/kin-gradient" -v --cutoff 1.5 --diameter 1.1 s.xyz -o g.xyz
+expect_stderr_has "kin-gradient: cutoff 1.5 (--cutoff), d = 1.1 (--diameter)"
+# A 3D frame of an affine field vx = z: an x-z map of vx (slab along y) varies along z only.
+awk 'BEGIN { srand(2); print "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2000\nITEM: BOX BOUNDS pp pp pp\n0 10\n0 10\n0 10\nITEM: ATOMS id type x y z vx vy vz radius"
+  for (i = 1; i <= 2000; i++) { z = rand() * 10; printf "%d 1 %.6f %.6f %.6f %.6f 0 0 0.5\n", i, rand() * 10, rand() * 10, z, z } }' > field3d.dump
+expect_status 0 "$TOOLS/kin-grid" -c vx --cell 2 --slab y=2:8 field3d.dump
+head -c 2000 "$work/out" | grep -q $'^frame\tx\tz\tvx\tcount$' && pass || fail "a slab along y: not an x-z table: $(grep -v '^#' "$work/out" | head -2)"
+awk -F'\t' '!/^#/ && NF == 5 && $1 != "frame" && $5 > 0 { d = $4 - $3; if (d < -1 || d > 1) bad = 1; n++ } END { exit !(n == 25 && !bad) }' "$work/out" &&
+  pass || fail "the x-z map of vx = z is not z in each cell: $(grep -v '^#' "$work/out" | head -4)"
+expect_status 2 "$TOOLS/kin-grid" -c vx --slab "" field3d.dump
+expect_stderr "kin-grid: error: --slab: expected AXIS=A:B (AXIS x, y or z) with A < B (in d), got ''"
+expect_status 2 "$TOOLS/kin-grid" -c vx --slab z=20:30 field3d.dump
+expect_stderr "kin-grid: error: field3d.dump: frame 0: the slab 20:30 along z is outside the box's [0, 10): no grain is in it"
+finish
