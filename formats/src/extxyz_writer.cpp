@@ -80,7 +80,7 @@ class ExtXyzWriter : public Writer {
       if (c.name.empty() || c.name.find_first_of(" \t:\"=") != std::string::npos) {
         throw Error(path_ + ": column name '" + c.name + "' cannot be written to extended XYZ");
       }
-      if (c.type() == ColumnType::Real && c.name.back() == 'x') {
+      if (c.type() == ColumnType::Real && c.name.back() == 'x' && !tensor_row(c.name)) {
         const std::string prefix = c.name.substr(0, c.name.size() - 1);
         const bool planar = f.dim == 2 && (prefix.empty() || prefix == "v");
         if (real_named(k + 1, prefix + "y") && (planar || real_named(k + 2, prefix + "z"))) {

@@ -34,6 +34,12 @@ std::vector<std::string> column_names(const std::string& property, int count) {
   return names;
 }
 
+bool tensor_row(const std::string& x_component) {
+  if (x_component.size() < 2) return false;
+  const char axis = x_component[x_component.size() - 2];
+  return axis == 'x' || axis == 'y' || axis == 'z';
+}
+
 std::string vector_property(const std::string& prefix) {
   if (prefix.empty()) return "pos";
   if (prefix == "v") return "velo";

@@ -14,4 +14,9 @@ std::vector<std::string> column_names(const std::string& property, int count);
 // prefix+"x", prefix+"y", prefix+"z" ("" -> pos, "v" -> velo, "f" -> forces, else prefix).
 std::string vector_property(const std::string& prefix);
 
+// Whether columns name+"x" name+"y" name+"z" would be a tensor's row, not a vector: a prefix
+// that ends in an axis letter (Lxx Lxy Lxz are L's first row: written as nine scalars Lxx ...
+// Lzz, as users and ParaView read them, not as vectors named Lx, Dx).
+bool tensor_row(const std::string& x_component);
+
 }  // namespace kin::formats

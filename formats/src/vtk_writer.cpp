@@ -18,6 +18,7 @@
 #include "kin/error.hpp"
 #include "kin/formats/vtk_image.hpp"
 #include "kin/number_format.hpp"
+#include "vector_names.hpp"
 #include "vtk_data.hpp"
 
 namespace kin::formats {
@@ -138,7 +139,7 @@ std::string data_file(const Frame& f, bool polydata) {
   std::vector<const Column*> done;
   std::vector<std::pair<std::string, std::array<const Column*, 3>>> vectors;
   for (const auto& c : f.columns()) {
-    if (c.type() != ColumnType::Real || c.name.empty() || c.name.back() != 'x') continue;
+    if (c.type() != ColumnType::Real || c.name.empty() || c.name.back() != 'x' || tensor_row(c.name)) continue;
     const std::string prefix = c.name.substr(0, c.name.size() - 1);
     const auto y = f.index_of(prefix + "y"), z = f.index_of(prefix + "z");
     if (!y || f.columns()[*y].type() != ColumnType::Real) continue;

@@ -11,8 +11,10 @@ namespace kin {
 
 namespace {
 
-constexpr std::array<std::string_view, 10> kCanonical = {"id", "type", "x",  "y",      "z",
-                                                         "vx", "vy",   "vz", "radius", "omegaz"};
+// omegax and omegay (3D) sit beside omegaz: a LAMMPS omegax omegay omegaz came out ordered
+// omegaz omegax omegay, which no writer can keep as one angular-velocity vector.
+constexpr std::array<std::string_view, 12> kCanonical = {"id", "type", "x",      "y",      "z",      "vx",
+                                                         "vy", "vz",   "radius", "omegax", "omegay", "omegaz"};
 
 template <class T>
 std::span<T> typed(Column& c, ColumnType want) {

@@ -29,4 +29,16 @@ expect_status 2 "$TOOLS/kin-grid" -c vx --slab "" field3d.dump
 expect_stderr "kin-grid: error: --slab: expected AXIS=A:B (AXIS x, y or z) with A < B (in d), got ''"
 expect_status 2 "$TOOLS/kin-grid" -c vx --slab z=20:30 field3d.dump
 expect_stderr "kin-grid: error: field3d.dump: frame 0: the slab 20:30 along z is outside the box's [0, 10): no grain is in it"
+# 28. 3D gradients as nine scalar columns Lxx ... Lzz (and Dxx ...), not vectors Lx, Dx; angular
+# velocity as one vector omega in x, y, z order.
+awk '/^ITEM: ATOMS/ { print $0 " omegax omegay omegaz"; next } NR > 9 { print $0 " 0.1 0.2 0.3"; next } { print }' field3d.dump > omega3d.dump
+expect_status 0 "$TOOLS/kin-gradient" -q --gdot 0 omega3d.dump
+header=$(sed -n 2p "$work/out")
+for c in Lxx:R:1 Lxy:R:1 Lzz:R:1 Dxx:R:1 Dyz:R:1 omega:R:3; do
+  case "$header" in *"$c"*) pass ;; *) fail "no $c in $header" ;; esac
+done
+case "$header" in *Lx:R:3* | *Dx:R:3* | *omegaz:R:1*) fail "vectors of tensor rows or a split omega: $header" ;; *) pass ;; esac
+# omega's three values in x, y, z order: 0.1 0.2 0.3 follow radius.
+sed -n 3p "$work/out" | awk '{ for (k = 1; k <= NF; k++) if ($k == 0.1 && $(k + 1) == 0.2 && $(k + 2) == 0.3) ok = 1 } END { exit !ok }' &&
+  pass || fail "omega not in x, y, z order: $(sed -n 3p "$work/out" | cut -c1-200)"
 finish

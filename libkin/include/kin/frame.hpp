@@ -2,7 +2,7 @@
 // Frame: one snapshot of a particle system, as structure of arrays.
 //
 // Columns are named and typed (integer, real or text) and kept in a stable order: the
-// canonical columns first (id type x y z vx vy vz radius omegaz), then every other column in
+// canonical columns first (id type x y z vx vy vz radius omegax omegay omegaz), then every other column in
 // the order it was added. A tool adds its columns and passes the frame on.
 // Metadata is an ordered string map with typed accessors; documented keys: pressure, density,
 // mean_diameter, strain, inertial_number. The Lees-Edwards shear rate lives on the Box.
@@ -34,7 +34,7 @@ struct Column {
   void resize(std::size_t n);
 };
 
-// Rank of a canonical column name (0..9), or nullopt for any other name.
+// Rank of a canonical column name (0..11), or nullopt for any other name.
 std::optional<int> canonical_rank(std::string_view name);
 
 class Metadata {
