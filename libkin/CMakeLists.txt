@@ -13,6 +13,7 @@ add_library(kin
   src/memory.cpp
   src/moments.cpp
   src/neighbours.cpp
+  src/part.cpp
   src/number_format.cpp
   src/power_law.cpp
   src/rev.cpp

@@ -1,6 +1,8 @@
 // kin-blocks: statistical errors by block averages, from tables of blocks of consecutive frames
 // or from a per-frame series.
+#include <algorithm>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,7 @@
 #include "kin/block_average.hpp"
 #include "kin/error.hpp"
 #include "kin/formats/table.hpp"
+#include "kin/number_format.hpp"
 
 namespace {
 
@@ -19,6 +22,21 @@ struct Row {
   double block_length = std::numeric_limits<double>::quiet_NaN();
   double autocorrelation_time = std::numeric_limits<double>::quiet_NaN();
 };
+
+}  // namespace
+
+namespace {
+
+// The frames a table's statistic holds: its frames= or, for kin-rev, its first column's.
+std::optional<std::int64_t> frames_of(const kin::Table& table) {
+  if (const auto n = table.meta.number("frames")) return static_cast<std::int64_t>(*n);
+  for (const auto& [key, value] : table.meta.entries()) {
+    if (key.size() > 7 && key.ends_with(".frames")) {
+      if (const auto n = kin::parse_int(value)) return *n;
+    }
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -52,10 +70,20 @@ int main(int argc, char** argv) {
     if (!key_list.empty()) {
       if (blocks > 0) throw CLI::ValidationError("--blocks", "with -k the blocks are the tables given");
       if (paths.size() < 2) throw CLI::ValidationError("tables", "-k needs one table per block, at least two");
-      const auto keys = kin::tools::split_list(key_list);
+      const auto keys = kin::tools::column_list("--keys", key_list);
       std::vector<std::vector<double>> values(keys.size());
+      // The blocks must be distinct parts of the frames (the same table twice made the error 0)
+      // of nearly equal length (a 1-frame block weighed as much as a 10-frame one).
+      std::optional<kin::PartRecord> seen = kin::PartRecord{};
+      std::vector<std::pair<std::string, std::int64_t>> lengths;
       for (const auto& path : paths) {
         const kin::Table table = kin::formats::read_table(path);
+        try {
+          kin::tools::merge_parts(seen, kin::tools::read_part(table));
+        } catch (const kin::Error& e) {
+          throw kin::Error(path + ": " + e.what() + " (the blocks must be distinct parts of the frames)");
+        }
+        if (const auto n = frames_of(table)) lengths.emplace_back(path, *n);
         for (std::size_t k = 0; k < keys.size(); ++k) {
           try {
             values[k].push_back(table.meta_number(keys[k]));
@@ -64,12 +92,19 @@ int main(int argc, char** argv) {
           }
         }
       }
+      const auto [shortest, longest] = std::minmax_element(
+          lengths.begin(), lengths.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+      if (!lengths.empty() && longest->second - shortest->second > 1) {
+        throw kin::Error("blocks of unequal length: " + shortest->first + " holds " + std::to_string(shortest->second) +
+                         " frames, " + longest->first + " " + std::to_string(longest->second) +
+                         " (equal blocks to within a frame: --shard K/B --shard-by block)");
+      }
       for (std::size_t k = 0; k < keys.size(); ++k) rows.push_back({keys[k], kin::block_estimate(values[k])});
     } else if (!column_list.empty()) {
       if (blocks == 0) throw CLI::ValidationError("--blocks", "-c needs the number of blocks");
       if (paths.size() != 1) throw CLI::ValidationError("tables", "-c takes one per-frame table");
       const kin::Table table = kin::formats::read_table(paths[0]);
-      for (const auto& name : kin::tools::split_list(column_list)) {
+      for (const auto& name : kin::tools::column_list("--columns", column_list)) {
         const std::vector<double> series = table.numbers(name);
         if (series.size() < static_cast<std::size_t>(blocks)) {
           throw kin::Error(paths[0] + ": " + std::to_string(series.size()) + " rows of '" + name + "', fewer than " +

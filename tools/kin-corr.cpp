@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
     std::int64_t frames = 0;
     int dim = 0;
     input.columns = {column, "radius"};  // (positions are always read, z of 3D frames too)
-    kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) {
+    const kin::PartRecord part = kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) {
       kin::tools::require_column(frame, column, input);  // before the notes of the first frame
       if (d == 0.0) {
         d = kin::tools::resolve_diameter(frame, diameter);
@@ -152,6 +152,7 @@ int main(int argc, char** argv) {
     result.width = width;
     result.max = max;
     result.max_cut = max_cut;
+    result.part = part;
     result.spacing = spacing;
     result.frames = frames;
     if (grid) {

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     std::int64_t frames = 0;
     for (const auto& c : columns) input.columns.push_back(c.name);
     input.columns.push_back("radius");  // --units inertial may take d from it
-    kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) {
+    const kin::PartRecord part = kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) {
       ++frames;
       for (auto& c : columns) {
         kin::tools::require_column(frame, c.name, input);
@@ -105,6 +105,8 @@ int main(int argc, char** argv) {
     }
     kin::tools::PdfResult result;
     result.units = units.system;
+    result.unit_scales = kin::tools::unit_scales(units);
+    result.part = part;
     result.bins = bins;
     result.range = fixed;
     result.fits = fits;

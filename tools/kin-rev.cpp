@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
     input.columns = names;
     input.columns.push_back("radius");
     int dim = 0;
-    kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) {
+    result.part = kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) {
       for (const auto& name : names) kin::tools::require_column(frame, name, input);  // before the notes
       if (acc.empty()) {
         result.diameter = kin::tools::resolve_diameter(frame, diameter);

@@ -72,15 +72,16 @@ int main(int argc, char** argv) {
       const std::lock_guard lock(coincidence_lock);
       coincidence.add(flags, valid);
     };
+    kin::PartRecord part;
     if (report_only) {
       input.columns = names;
-      kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) { zones(frame, false); });
+      part = kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) { zones(frame, false); });
     } else {
-      kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) { zones(frame, true); });
+      part = kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) { zones(frame, true); });
     }
     if (!table) return 0;
     table->meta("inputs", kin::tools::inputs_text(input.paths));
-    kin::tools::ZonesResult result{names, k, coincidence};
+    kin::tools::ZonesResult result{names, k, coincidence, part};
     result.write(*table);
     table->close();
     return 0;

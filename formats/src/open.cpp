@@ -1,15 +1,19 @@
 // Opening a trajectory: the format is sniffed from the first bytes, in order (gzip magic,
 // then the HDF5 signature, then the text formats' own first line); the file name is never
 // consulted for reading.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <array>
 #include <cstring>
 #include <functional>
+#include <optional>
 
 #include "backends.hpp"
 #include "byte_sink.hpp"
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
+#include "kin/part.hpp"
 #include "zstd_source.hpp"
 
 namespace kin::formats {
@@ -36,6 +40,9 @@ std::string_view first_line(std::string_view head) {
   }
   return {};
 }
+
+std::unique_ptr<Reader> open_sniffed(std::string head, std::unique_ptr<ByteSource> source, const std::string& name,
+                                     const std::function<std::unique_ptr<Reader>(std::string head)>& hdf5);
 
 struct TextSniffer {
   Format format;
@@ -108,9 +115,18 @@ std::unique_ptr<Reader> open_text(std::unique_ptr<ByteSource> source, const std:
 }
 
 std::unique_ptr<Reader> open_source(std::unique_ptr<ByteSource> source, const std::string& name,
+                                    std::optional<std::uint64_t> size,
                                     const std::function<std::unique_ptr<Reader>(std::string head)>& hdf5) {
   std::string head = read_prefix(*source, kSniff);
   if (head.empty()) throw Error(name + ": empty input");
+  const std::string identity = content_identity(size, head.data(), head.size());
+  auto reader = open_sniffed(std::move(head), std::move(source), name, hdf5);
+  reader->set_identity(identity);
+  return reader;
+}
+
+std::unique_ptr<Reader> open_sniffed(std::string head, std::unique_ptr<ByteSource> source, const std::string& name,
+                                     const std::function<std::unique_ptr<Reader>(std::string head)>& hdf5) {
   if (head.compare(0, kHdf5Magic.size(), kHdf5Magic) == 0) return hdf5(std::move(head));
   const bool gz = is_gzip(head), zst = is_zstd(head);
   auto replay = std::make_unique<PrefixedSource>(std::move(head), std::move(source));
@@ -186,7 +202,11 @@ std::optional<Format> format_from_extension(std::string_view path) {
 
 std::unique_ptr<Reader> open_reader(const std::string& path) {
   const std::string name = path == "-" ? "stdin" : path;
-  return open_source(std::make_unique<FdSource>(path), name, [&](std::string) -> std::unique_ptr<Reader> {
+  struct stat st {};
+  std::optional<std::uint64_t> size;
+  if (path != "-" && ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode))
+    size = static_cast<std::uint64_t>(st.st_size);
+  return open_source(std::make_unique<FdSource>(path), name, size, [&](std::string) -> std::unique_ptr<Reader> {
     if (path == "-") throw Error("stdin: H5MD (HDF5) needs a seekable file; give its path instead of '-'");
     return make_h5md_reader(path);
   });
@@ -194,7 +214,8 @@ std::unique_ptr<Reader> open_reader(const std::string& path) {
 
 std::unique_ptr<Reader> open_reader_from_memory(std::string bytes, std::string name) {
   auto keep = std::make_shared<std::string>(bytes);
-  return open_source(std::make_unique<MemorySource>(std::move(bytes)), name,
+  const std::uint64_t size = bytes.size();
+  return open_source(std::make_unique<MemorySource>(std::move(bytes)), name, size,
                      [&](std::string) { return make_h5md_reader_from_memory(*keep, name); });
 }
 

@@ -109,6 +109,7 @@ bool FrameSource::next(Frame& frame) {
         throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": out of memory reading it");
       }
       if (got) {
+        part_.add(reader_->identity(), file_index_);
         ++index_, ++file_index_, ++used_, ++selected_;
         // What the user should know of how the input was read, once each.
         for (const auto* list : {&reader_->notes(), &reader_->warnings()}) {
@@ -167,10 +168,12 @@ void in_context(const std::string& where, Fn&& fn) {
 
 }  // namespace
 
-void for_each_frame(const CLI::App& app, const FrameInput& input, const std::function<void(Frame&, std::int64_t)>& fn) {
+PartRecord for_each_frame(const CLI::App& app, const FrameInput& input,
+                          const std::function<void(Frame&, std::int64_t)>& fn) {
   FrameSource source(app, input);
   Frame frame;
   while (source.next(frame)) in_context(source.where(), [&] { fn(frame, source.index()); });
+  return source.part();
 }
 
 bool index_selection(const FrameSelection& s) { return s.first != 0 || s.last || s.step != 1; }
@@ -278,8 +281,8 @@ int filter_threads() { return omp_get_max_threads(); }
 
 int filter_thread() { return omp_get_thread_num(); }
 
-void filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
-                   const std::function<void(Frame&)>& fn) {
+PartRecord filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
+                         const std::function<void(Frame&)>& fn) {
   std::optional<formats::Format> format = formats::Format::ExtXyz;
   if (output.path != "-") {
     format = formats::format_from_extension(output.path);
@@ -288,7 +291,7 @@ void filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutp
   }
   FrameSource source(app, input);
   Frame frame;
-  if (!source.next(frame)) return;
+  if (!source.next(frame)) return source.part();
   auto writer = formats::open_writer(output.path, *format);
   const int threads = filter_threads();
   if (threads > 1 && frame.size() < kSmallFrame) {
@@ -300,6 +303,7 @@ void filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutp
     } while (source.next(frame));
   }
   writer->close();
+  return source.part();
 }
 
 void add_shear_rate_option(CLI::App& app, ShearRateOption& option) {

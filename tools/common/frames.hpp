@@ -12,6 +12,7 @@
 #include "common/cli.hpp"
 #include "common/outputs.hpp"
 #include "kin/formats/format.hpp"
+#include "kin/part.hpp"
 
 namespace kin::tools {
 
@@ -51,6 +52,8 @@ class FrameSource {
   std::int64_t index() const { return index_ - 1; }
   // "INPUT: frame K" of the last frame, to put before a message about it.
   std::string where() const;
+  // The frames returned so far, by input identity and index in their input: a statistic's part.
+  const PartRecord& part() const { return part_; }
 
  private:
   const CLI::App& app_;
@@ -65,11 +68,14 @@ class FrameSource {
   std::int64_t used_ = 0;
   std::int64_t selected_ = 0;                      // frames --frames selected so far
   std::int64_t block_first_ = 0, block_end_ = -1;  // --shard-by block: this part's selected frames
+  PartRecord part_;
 };
 
 // Calls fn for each frame of a FrameSource, with its index in its file. An error fn throws
 // (kin::Error, or memory that cannot be had) is raised again after "INPUT: frame K: ".
-void for_each_frame(const CLI::App& app, const FrameInput& input, const std::function<void(Frame&, std::int64_t)>& fn);
+// Returns the part of the inputs it read (for the statistics' tables: formats::write_part).
+PartRecord for_each_frame(const CLI::App& app, const FrameInput& input,
+                          const std::function<void(Frame&, std::int64_t)>& fn);
 bool index_selection(const FrameSelection& s);  // whether --frames narrows anything
 
 // A filter tool: read frames, let fn add columns, write them on (extended XYZ to stdout by
@@ -85,8 +91,8 @@ struct FrameOutput {
   std::string path = "-";
 };
 void add_frame_output(CLI::App& app, FrameOutput& output);
-void filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
-                   const std::function<void(Frame&)>& fn);
+PartRecord filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
+                         const std::function<void(Frame&)>& fn);
 int filter_threads();  // the most threads that run fn at once
 int filter_thread();   // which of them runs this call, from 0
 

@@ -16,6 +16,7 @@
 #include "kin/formats/table.hpp"
 #include "kin/histogram.hpp"
 #include "kin/moments.hpp"
+#include "kin/part.hpp"
 #include "kin/rev.hpp"
 #include "kin/table.hpp"
 #include "kin/zones.hpp"
@@ -34,6 +35,13 @@ std::string join(const std::vector<double>& numbers, char separator = ',');
 // Throws "<setting> differs: A here, B in the first table" unless a == b.
 void require_same(const std::string& setting, const std::string& a, const std::string& b);
 
+// "# part=": the frames of which inputs a table holds (kin::PartRecord); nullopt for a table of
+// a kin before it was recorded, whose merges cannot be checked (and hold none either).
+void write_part(TableWriter& table, const std::optional<PartRecord>& part);
+std::optional<PartRecord> read_part(const Table& table);
+// Adds theirs to mine; throws when a frame is in both (the same part twice, a copy of it).
+void merge_parts(std::optional<PartRecord>& mine, const std::optional<PartRecord>& theirs);
+
 // kin-pdf: per column, its moments and its histogram.
 struct PdfResult {
   struct Entry {
@@ -47,6 +55,8 @@ struct PdfResult {
   std::optional<std::pair<double, double>> range;  // --range (else each column's min:max)
   bool fits = false;
   std::int64_t frames = 0;
+  std::string unit_scales;  // --units inertial: where d, rho and P came from (a merge needs them equal)
+  std::optional<PartRecord> part;
 
   void write(TableWriter& table) const;  // after "# inputs="
   static PdfResult read(const Table& table);
@@ -67,6 +77,7 @@ struct RevResult {
   std::vector<double> thresholds;  // for W0
   std::string threshold_text;      // as given (0.95,0.9)
   std::string widths_cut;          // when the default widths were cut to the box: how ("" when not)
+  std::optional<PartRecord> part;
 
   void write(TableWriter& table) const;
   static RevResult read(const Table& table);
@@ -77,9 +88,10 @@ struct RevResult {
 struct CorrResult {
   std::string column;
   double diameter = 0.0;
-  double width = 1.0;    // coarse-graining length, in d
-  double max = 20.0;     // largest separation, in d (the map's lengths go up to it)
-  std::string max_cut;   // when the default max was cut to half the box: how ("" when not)
+  double width = 1.0;   // coarse-graining length, in d
+  double max = 20.0;    // largest separation, in d (the map's lengths go up to it)
+  std::string max_cut;  // when the default max was cut to half the box: how ("" when not)
+  std::optional<PartRecord> part;
   double spacing = 0.5;  // the map's grid, in d
   std::int64_t frames = 0;
   std::optional<CorrelationAlongY> along;  // separations and width in d
@@ -95,6 +107,7 @@ struct ZonesResult {
   std::vector<std::string> columns;
   double k = 2.0;
   std::optional<Coincidence> counts;
+  std::optional<PartRecord> part;
 
   void write(TableWriter& table) const;
   static ZonesResult read(const Table& table);

@@ -65,4 +65,10 @@ double unit_factor(const UnitOptions& o, const Frame& frame, const std::string& 
   return *dim == Dimension::Velocity ? t_i / d : t_i;
 }
 
+std::string unit_scales(const UnitOptions& o) {
+  if (o.system != "inertial") return "";
+  const auto from = [](const std::optional<double>& v) { return v ? format_number(*v) : std::string("frames"); };
+  return "d=" + from(o.diameter) + " rho=" + from(o.density) + " P=" + from(o.pressure);
+}
+
 }  // namespace kin::tools

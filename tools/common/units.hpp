@@ -22,4 +22,8 @@ void add_unit_options(CLI::App& app, UnitOptions& options);
 // d, rho or P cannot be found.
 double unit_factor(const UnitOptions& options, const Frame& frame, const std::string& column);
 
+// Where inertial units take d, rho and P from ("d=1 rho=frames P=4": an option's value, or the
+// frames' own), for a table's unit_scales= that parts must share to merge; "" in raw units.
+std::string unit_scales(const UnitOptions& options);
+
 }  // namespace kin::tools

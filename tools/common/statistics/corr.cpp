@@ -20,6 +20,7 @@ std::string grid_text(const CorrelationMap::State& s) {
 }  // namespace
 
 void CorrResult::write(TableWriter& table) const {
+  write_part(table, part);
   table.meta("column", column);
   table.meta("diameter", diameter);
   table.meta("coarse_graining", width);
@@ -85,6 +86,11 @@ CorrResult CorrResult::read(const Table& t) {
   r.max = t.meta_number("max");
   if (const auto* cut = t.meta.find("max_cut")) r.max_cut = *cut;
   r.frames = static_cast<std::int64_t>(t.meta_number("frames"));
+  r.part = read_part(t);
+  if (r.part && r.part->frames() != r.frames) {
+    throw Error("frames=" + std::to_string(r.frames) + ", but its part record holds " +
+                std::to_string(r.part->frames()) + " frames");
+  }
   if (t.meta.has("grid")) {
     r.spacing = t.meta_number("grid_spacing");
     CorrelationMap::State s;
@@ -151,6 +157,7 @@ void CorrResult::merge(const CorrResult& o) {
     require_same("separations", join(o.along->deltas()), join(along->deltas()));
     along->merge(*o.along);
   }
+  merge_parts(part, o.part);
   frames += o.frames;
 }
 

@@ -18,8 +18,10 @@ std::string range_text(const std::optional<std::pair<double, double>>& range) {
 }  // namespace
 
 void PdfResult::write(TableWriter& table) const {
+  write_part(table, part);
   table.meta("frames", frames);
   table.meta("units", units);
+  if (!unit_scales.empty()) table.meta("unit_scales", unit_scales);
   table.meta("bins", static_cast<std::int64_t>(bins));
   table.meta("range", range_text(range));
   table.meta("ddof", std::int64_t{0});
@@ -71,6 +73,12 @@ PdfResult PdfResult::read(const Table& t) {
   PdfResult r;
   r.frames = static_cast<std::int64_t>(t.meta_number("frames"));
   r.units = t.meta_text("units");
+  if (const auto* scales = t.meta.find("unit_scales")) r.unit_scales = *scales;
+  r.part = read_part(t);
+  if (r.part && r.part->frames() != r.frames) {
+    throw Error("frames=" + std::to_string(r.frames) + ", but its part record holds " +
+                std::to_string(r.part->frames()) + " frames");
+  }
   r.bins = static_cast<int>(t.meta_number("bins"));
   const std::string range = t.meta_text("range");
   if (range != "auto") {
@@ -83,6 +91,7 @@ PdfResult PdfResult::read(const Table& t) {
   r.fits = t.has("normal");
   const auto names = t.text("column");
   const auto counts = t.integer("count");
+  const auto xs = t.real("x");
   std::vector<std::string> order;
   for (const auto& n : names) {
     if (order.empty() || order.back() != n) order.push_back(n);
@@ -99,6 +108,7 @@ PdfResult PdfResult::read(const Table& t) {
     s.min = t.meta_number(c + ".min");
     s.max = t.meta_number(c + ".max");
     std::vector<std::int64_t> bins;
+    const std::size_t first = row;
     for (; row < names.size() && names[row] == c; ++row) bins.push_back(counts[row]);
     if (static_cast<int>(bins.size()) != r.bins) {
       throw Error("column '" + c + "' has " + std::to_string(bins.size()) + " bins, the header says " +
@@ -106,9 +116,25 @@ PdfResult PdfResult::read(const Table& t) {
     }
     const auto below = static_cast<std::int64_t>(t.meta_number(c + ".below"));
     const auto above = static_cast<std::int64_t>(t.meta_number(c + ".above"));
-    r.entries.push_back({c, Moments::from_state(s),
-                         Histogram::from_counts(t.meta_number(c + ".lo"), t.meta_number(c + ".hi"), std::move(bins),
-                                                below, above, r.range ? s.nan : 0)});
+    // A table edited or put together by hand must not merge into a wrong answer: the count is the
+    // histogram's (every value is in a bin or outside it), the rows are the bins in order.
+    std::int64_t binned = below + above;
+    for (const auto n : bins) binned += n;
+    if (binned != s.count) {
+      throw Error(c + ".count is " + std::to_string(s.count) + ", but its histogram holds " + std::to_string(binned) +
+                  " values (bins, below and above)");
+    }
+    auto histogram = Histogram::from_counts(t.meta_number(c + ".lo"), t.meta_number(c + ".hi"), std::move(bins), below,
+                                            above, r.range ? s.nan : 0);
+    for (int k = 0; k < r.bins; ++k) {
+      const double want = histogram.centre(k), got = xs[first + static_cast<std::size_t>(k)];
+      if (std::abs(got - want) > 1e-9 * std::max(1.0, std::abs(want))) {
+        throw Error("row " + std::to_string(first + static_cast<std::size_t>(k) + 1) + " of column '" + c +
+                    "' has x = " + format_number(got) + ", bin " + std::to_string(k) + "'s centre is " +
+                    format_number(want) + " (rows out of order?)");
+      }
+    }
+    r.entries.push_back({c, Moments::from_state(s), std::move(histogram)});
   }
   if (row != names.size()) throw Error("a column's bins come in two runs of rows");
   return r;
@@ -123,6 +149,9 @@ void PdfResult::merge(const PdfResult& o) {
   require_same("range", range_text(o.range), range_text(range));
   require_same("bins", std::to_string(o.bins), std::to_string(bins));
   require_same("units", o.units, units);
+  require_same("unit_scales", o.unit_scales.empty() ? "none" : o.unit_scales,
+               unit_scales.empty() ? "none" : unit_scales);
+  merge_parts(part, o.part);
   require_same("fits", o.fits ? "yes" : "no", fits ? "yes" : "no");
   std::vector<std::string> mine, theirs;
   for (const auto& e : entries) mine.push_back(e.column);

@@ -12,6 +12,7 @@ namespace kin::tools {
 
 void RevResult::write(TableWriter& table) const {
   const bool three = dimension == 3;
+  write_part(table, part);
   table.meta("ddof", static_cast<std::int64_t>(ddof));
   table.meta("diameter", diameter);
   table.meta("dimension", static_cast<std::int64_t>(dimension));
@@ -66,6 +67,7 @@ RevResult RevResult::read(const Table& t) {
   r.cells = t.meta_text("cells");
   r.threshold_text = t.meta_text("thresholds");
   if (const auto* cut = t.meta.find("widths_cut")) r.widths_cut = *cut;
+  r.part = read_part(t);
   for (const auto& item : split_list(r.threshold_text)) {
     const auto v = parse_double(item);
     if (!v) throw Error("threshold '" + item + "' is not a number");
@@ -106,6 +108,7 @@ void RevResult::merge(const RevResult& o) {
   for (const auto& e : entries) mine.push_back(e.column);
   for (const auto& e : o.entries) theirs.push_back(e.column);
   require_same("columns", join(theirs), join(mine));
+  merge_parts(part, o.part);
   for (std::size_t k = 0; k < entries.size(); ++k) {
     require_same("widths", join(o.entries[k].curve.widths), join(entries[k].curve.widths));
     entries[k].curve.merge(o.entries[k].curve);

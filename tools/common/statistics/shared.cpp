@@ -27,4 +27,22 @@ void require_same(const std::string& setting, const std::string& a, const std::s
   if (a != b) throw Error(setting + " differs: " + a + " here, " + b + " in the first table");
 }
 
+void write_part(TableWriter& table, const std::optional<PartRecord>& part) {
+  if (part) table.meta("part", part->to_text());
+}
+
+std::optional<PartRecord> read_part(const Table& table) {
+  const auto* text = table.meta.find("part");
+  if (text == nullptr) return std::nullopt;
+  return PartRecord::from_text(*text);
+}
+
+void merge_parts(std::optional<PartRecord>& mine, const std::optional<PartRecord>& theirs) {
+  if (!mine || !theirs) {
+    mine.reset();
+    return;
+  }
+  mine->merge(*theirs);
+}
+
 }  // namespace kin::tools

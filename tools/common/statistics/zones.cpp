@@ -8,6 +8,7 @@ namespace kin::tools {
 
 void ZonesResult::write(TableWriter& table) const {
   const Coincidence& c = *counts;
+  write_part(table, part);
   table.meta("k", k);
   table.meta("grains", c.grains());
   table.columns({{"a", ColumnType::Text},
@@ -53,12 +54,14 @@ ZonesResult ZonesResult::read(const Table& t) {
     }
   }
   r.counts = Coincidence::from_counts(static_cast<std::int64_t>(t.meta_number("grains")), std::move(outliers), pairs);
+  r.part = read_part(t);
   return r;
 }
 
 void ZonesResult::merge(const ZonesResult& o) {
   require_same("k", format_number(o.k), format_number(k));
   require_same("columns", join(o.columns), join(columns));
+  merge_parts(part, o.part);
   counts->merge(*o.counts);
 }
 

@@ -44,6 +44,10 @@ class Reader {
   virtual const std::vector<std::string>& notes() const;
   virtual const std::vector<std::string>& warnings() const;
   const std::string& name() const { return name_; }
+  // What identifies the input's content (kin::content_identity of its size and first bytes),
+  // for the part record of the statistics made from it; set by open_reader.
+  const std::string& identity() const { return identity_; }
+  void set_identity(std::string identity) { identity_ = std::move(identity); }
 
   // Frames read after this need hold only these columns (empty, the default: all of them),
   // so that a tool that reads three columns of ten does not pay for parsing ten. The
@@ -70,6 +74,7 @@ class Reader {
   std::vector<std::string> selection_;
   int dimension_ = 0;
   std::string compression_;
+  std::string identity_ = "unknown";
 };
 
 class Writer {
