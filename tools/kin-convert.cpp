@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> keep;
     if (app.count("--columns") > 0) keep = kin::tools::column_list("--columns", columns);
     std::optional<kin::AxisPermutation> permutation;
-    if (!axes.empty()) {
+    if (app.count("--axes") > 0) {  // an empty one too: refused, not ignored
       try {
         permutation = kin::parse_axis_permutation(axes);
       } catch (const kin::Error& e) {

@@ -2,6 +2,8 @@
 
 #include <zlib.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -30,8 +32,10 @@ std::string frames_record(std::uint64_t bytes, std::uint64_t crc) {
 }  // namespace
 
 Checkpoint load_checkpoint(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, not a checkpoint");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open the checkpoint");
+  if (!in) throw Error(path + ": cannot open the checkpoint: " + std::strerror(errno));
   try {
     std::string extra;
     auto run = sim::PlaneShearRun::load(in, &extra);
@@ -44,6 +48,8 @@ Checkpoint load_checkpoint(const std::string& path) {
     return c;
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
+  } catch (const std::exception& e) {  // the stream's own ("basic_filebuf::underflow error")
+    throw Error(path + ": cannot read the checkpoint: " + e.what());
   }
 }
 

@@ -205,6 +205,11 @@ class H5mdReader : public Reader {
       s.value = h5::open_dataset(parent, name, where_);
     }
     s.kind = kind_of_dataset(s.value.get());
+    // Positions, velocities and forces stored as integers (a lattice written so) are numbers
+    // like any: read as reals (HDF5 converts), or every analysis finds "column 'x' is integer".
+    if (particles && s.kind == Kind::Integer && (name == "position" || name == "velocity" || name == "force")) {
+      s.kind = Kind::Real;
+    }
     const auto dims = h5::dims_of(s.value.get());
     if (s.timed && dims.empty()) throw Error(where_ + ": " + name + "/value has no frame axis");
     const std::size_t per = dims.size() - (s.timed ? 1 : 0);  // rank of one frame's value

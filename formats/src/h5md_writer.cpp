@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <optional>
 
@@ -46,9 +47,12 @@ class H5mdWriter : public Writer {
     if (file_.direct())
       throw Error(path + ": H5MD needs a regular file (HDF5 seeks in it), and this is " + file_.kind());
     h5::silence_errors();
-    h5_ = Handle(h5::check(H5Fcreate(file_.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), path_,
-                           "cannot create file"),
-                 H5Fclose);
+    errno = 0;
+    const hid_t created = H5Fcreate(file_.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (created < 0) {
+      throw Error(path_ + ": cannot create the file" + (errno != 0 ? std::string(": ") + std::strerror(errno) : ""));
+    }
+    h5_ = Handle(created, H5Fclose);
     file_.carry_over_mode();
     Handle h5md = h5::create_group(h5_.get(), "h5md", path_);
     h5::write_attribute(h5md.get(), "version", std::vector<int>{1, 1});

@@ -88,6 +88,7 @@ class LammpsDumpReader : public Reader {
     if (words.size() != 3) in_->fail("BOX BOUNDS line must name three boundary flags, like 'pp pp pp'");
     for (int a = 0; a < 3; ++a) h.box.periodic[a] = words[a] == "pp";
     double lo[3], hi[3], tilt[3] = {0.0, 0.0, 0.0};
+    std::int64_t bound_line[3] = {0, 0, 0};  // where each axis's bounds are, for messages
     for (int a = 0; a < 3; ++a) {
       const auto f = split_fields(in_->expect("a BOX BOUNDS line"));
       const std::size_t want = tilted ? 3 : 2;
@@ -97,6 +98,7 @@ class LammpsDumpReader : public Reader {
       lo[a] = number<double>(f[0], "box bound");
       hi[a] = number<double>(f[1], "box bound");
       if (tilted) tilt[a] = number<double>(f[2], "box tilt");
+      bound_line[a] = in_->line_number();
       if (!std::isfinite(lo[a]) || !std::isfinite(hi[a]) || !std::isfinite(tilt[a])) {
         in_->fail("box bounds must be finite numbers");
       }
@@ -110,7 +112,11 @@ class LammpsDumpReader : public Reader {
     b.lo = {lo[0] - xmin, lo[1] - std::min(0.0, b.yz), lo[2]};
     const double box_hi[3] = {hi[0] - xmax, hi[1] - std::max(0.0, b.yz), hi[2]};
     for (int a = 0; a < 3; ++a) {
-      if (!(box_hi[a] > b.lo[a])) in_->fail("box has zero or negative extent");
+      if (!(box_hi[a] > b.lo[a])) {
+        in_->fail_at(bound_line[a], std::string("the box has zero or negative extent along ") + "xyz"[a] + " (" +
+                                        format_number(lo[a]) + " to " + format_number(hi[a]) +
+                                        (tilted ? ", the tilts taken off" : "") + ")");
+      }
       b.lengths[a] = edge_length(b.lo[a], box_hi[a]);
     }
     h.has_box = true;

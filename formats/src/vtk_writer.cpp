@@ -213,7 +213,7 @@ class VtkWriter : public Writer {
   void write(const Frame& f) override {
     if (!collection_ && frames_ > 0) {
       throw Error(path_ + ": a ." + std::string(polydata_ ? "vtp" : "vtu") +
-                  " file holds one frame: write a .pvd collection, or pick one frame (--frames K)");
+                  " file holds one frame, and a second came: write a .pvd collection (a file a frame), or one frame");
     }
     const fs::path p(path_);
     std::string data_path = path_;

@@ -69,4 +69,17 @@ expect_status 1 "$TOOLS/kin-info" long.xyz
 expect_stderr "kin-info: error: long.xyz:2: a line longer than 16 MiB: no line of a trajectory or table is that long (a binary file?)"
 make_comment $((15 * 1024 * 1024)) shorter.xyz
 expect_status 0 "$TOOLS/kin-info" shorter.xyz
+# 34. Messages that name the file and say what is wrong; usage errors exit 2.
+mkdir -p ckdir
+expect_status 1 "$TOOLS/kin-shear" -q --restart --checkpoint ckdir -o r.xyz
+expect_stderr "kin-shear: error: ckdir: is a directory, not a checkpoint"
+expect_status 2 "$TOOLS/kin-meta" -k strain,strain s.xyz
+expect_stderr "kin-meta: error: -k: names 'strain' twice"
+expect_status 2 "$TOOLS/kin-blocks" -k vx.std,vx.std s.xyz s.xyz
+expect_stderr "kin-blocks: error: --keys: names 'vx.std' twice"
+expect_status 2 "$TOOLS/kin-convert" --axes "" s.xyz -
+expect_stderr_has "kin-convert: error: --axes"
+awk 'NR == 10 { $1 = 5; $2 = 1 } { print }' s.dump > xbad.dump
+expect_status 1 "$TOOLS/kin-info" xbad.dump
+expect_stderr "kin-info: error: xbad.dump:10: the box has zero or negative extent along x (5 to 1, the tilts taken off)"
 finish

@@ -20,7 +20,7 @@ unchanged() {
 "$TOOLS/kin-convert" -q s.xyz --frames 0 keep.vtp
 save keep.vtp keep_boundingBox.vt?
 expect_status 1 "$TOOLS/kin-convert" s.xyz keep.vtp
-expect_stderr "kin-convert: error: keep.vtp: a .vtp file holds one frame: write a .pvd collection, or pick one frame (--frames K)"
+expect_stderr "kin-convert: error: keep.vtp: a .vtp file holds one frame, and a second came: write a .pvd collection (a file a frame), or one frame"
 unchanged keep.vtp keep_boundingBox.vt?
 "$TOOLS/kin-convert" -q s.xyz o.pvd
 save o.pvd o_00000[0-2].vtp o_00000[0-2]_boundingBox.vt?

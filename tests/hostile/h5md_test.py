@@ -112,4 +112,13 @@ with tempfile.TemporaryDirectory() as tmp:
     check(float(lattice[0]) == float(x.max() - x.min()), f"noedges.h5: box length {lattice[0]}, points span "
           f"{x.max() - x.min()}")
 
+    # Item 34: integer positions are numbers, not "column 'x' is integer, not real".
+    shutil.copy("good.h5", "intpos.h5")
+    with h5py.File("intpos.h5", "r+") as f:
+        pos = np.rint(f["particles/all/position/value"][:]).astype("i8")
+        del f["particles/all/position/value"]
+        f["particles/all/position"].create_dataset("value", data=pos)
+    result = run("kin-pdf", "-c", "x", "intpos.h5")
+    check(result.returncode == 0, f"integer positions: {result.stderr}")
+
 finish()

@@ -36,9 +36,9 @@ awk 'NR == 1 { print 199; next } NR != 7 { print }' na.xyz | awk 'NR > 1 && /^20
 # compare equal.
 for tool in "kin-corr -c dvy --max 4" "kin-rev -c dvy --widths 2:5:1" "kin-grid -c dvy --cell 3"; do  # d fixed: it is a mean over grains
   expect_status 0 $TOOLS/$tool --diameter 1 --frames 0 na_nan.xyz
-  grep -v '^# \(inputs\|.*nan\)=' "$work/out" | cut -f1-8 > with_nan.tsv
+  grep -v '^# \(inputs\|part\|.*nan\)=' "$work/out" | cut -f1-8 > with_nan.tsv
   expect_status 0 $TOOLS/$tool --diameter 1 --frames 0 na_less.xyz
-  grep -v '^# \(inputs\|.*nan\)=' "$work/out" | cut -f1-8 > without.tsv
+  grep -v '^# \(inputs\|part\|.*nan\)=' "$work/out" | cut -f1-8 > without.tsv
   [ "$(grep -vc '^#' with_nan.tsv)" -gt 1 ] && pass || fail "$tool: no rows"
   cmp -s with_nan.tsv without.tsv && pass || fail "$tool: a NaN value changes the result: $(diff with_nan.tsv without.tsv | head -4)"
 done

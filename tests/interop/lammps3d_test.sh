@@ -60,8 +60,9 @@ stats() {  # stats INPUT-COMMAND...: the PDFs and moments of the gradient and th
   "$@" | "$TOOLS/kin-gradient" -q --gdot 0.5 - | "$TOOLS/kin-nonaffine" -q --gdot 0.5 - \
     | "$TOOLS/kin-pdf" -q -c eps_s,w,eps_v,Lxy,Lyx,Lzz,dvx,dvy,dvz,omegaz --bins 20 -
 }
-stats "$TOOLS/kin-convert" -q xy.dump - > xy.tsv
-stats "$TOOLS/kin-convert" -q --axes x,z,y xz.dump - > xz.tsv
+# (Their part records name different inputs: left out.)
+stats "$TOOLS/kin-convert" -q xy.dump - | grep -v '^# part=' > xy.tsv
+stats "$TOOLS/kin-convert" -q --axes x,z,y xz.dump - | grep -v '^# part=' > xz.tsv
 [ "$(grep -c '\.kurtosis=' xy.tsv)" -eq 10 ] && pass || fail "no moments: $(head -5 xy.tsv)"
 # Field by field: text equal, numbers within 1e-12 relative (1e-15 absolute near zero).
 paste -d'\t' <(tr '=' '\t' < xy.tsv) <(tr '=' '\t' < xz.tsv) | awk -F'\t' '{

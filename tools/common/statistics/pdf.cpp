@@ -151,12 +151,12 @@ void PdfResult::merge(const PdfResult& o) {
   require_same("units", o.units, units);
   require_same("unit_scales", o.unit_scales.empty() ? "none" : o.unit_scales,
                unit_scales.empty() ? "none" : unit_scales);
-  merge_parts(part, o.part);
   require_same("fits", o.fits ? "yes" : "no", fits ? "yes" : "no");
   std::vector<std::string> mine, theirs;
   for (const auto& e : entries) mine.push_back(e.column);
   for (const auto& e : o.entries) theirs.push_back(e.column);
   require_same("columns", join(theirs), join(mine));
+  merge_parts(part, o.part);  // after the settings: their message says more
   for (std::size_t k = 0; k < entries.size(); ++k) {
     entries[k].moments.merge(o.entries[k].moments);
     entries[k].histogram.merge(o.entries[k].histogram);

@@ -108,11 +108,11 @@ void RevResult::merge(const RevResult& o) {
   for (const auto& e : entries) mine.push_back(e.column);
   for (const auto& e : o.entries) theirs.push_back(e.column);
   require_same("columns", join(theirs), join(mine));
-  merge_parts(part, o.part);
   for (std::size_t k = 0; k < entries.size(); ++k) {
     require_same("widths", join(o.entries[k].curve.widths), join(entries[k].curve.widths));
-    entries[k].curve.merge(o.entries[k].curve);
   }
+  merge_parts(part, o.part);  // after the settings: their message says more
+  for (std::size_t k = 0; k < entries.size(); ++k) entries[k].curve.merge(o.entries[k].curve);
 }
 
 }  // namespace kin::tools
