@@ -1,6 +1,7 @@
 add_library(formats
   src/atomic_file.cpp
   src/box_codec.cpp
+  src/box_override.cpp
   src/byte_sink.cpp
   src/byte_source.cpp
   src/extxyz_header.cpp

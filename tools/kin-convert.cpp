@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
                  "(id type x y z vx vy vz radius omegaz ...)");
   kin::tools::add_frames_option(app, input.frames);
   kin::tools::add_dimension_option(app, input.dim);
+  kin::tools::add_box_options(app, input);
   std::string axes;
   app.add_option("--axes", axes,
                  "Permute the axes, exactly: new x,y,z from these old axes, e.g. 'x,z,y' brings a run sheared in xz "

@@ -29,7 +29,9 @@ int main(int argc, char** argv) {
   kin::tools::declare_output(app, "-o", output);
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
-    std::vector<std::string> keys = kin::tools::column_list("-k", key_list);  // a key twice: an unreadable table
+    // A key twice would make a table with a column twice, which nothing reads.
+    std::vector<std::string> keys =
+        key_list.empty() ? std::vector<std::string>{} : kin::tools::column_list("-k", key_list);
     std::vector<kin::Moments> moments;
     std::int64_t frames = 0;
     kin::tools::TableWriter table("kin-meta", output);

@@ -1,8 +1,11 @@
 #include "kin/formats/series.hpp"
 
+#include <glob.h>
+
 #include <algorithm>
 #include <cctype>
 
+#include "kin/error.hpp"
 #include "kin/number_format.hpp"
 
 namespace kin::formats {
@@ -29,6 +32,17 @@ std::optional<SeriesName> series_name(std::string_view p) {
   const auto number = parse_int(p.substr(start, end - start));
   if (!number) return std::nullopt;
   return SeriesName{std::string(p.substr(0, start)), std::string(p.substr(end)), *number};
+}
+
+std::vector<std::string> expand_glob(const std::string& pattern) {
+  if (pattern.find_first_of("*?[") == std::string::npos) return {pattern};
+  glob_t found{};
+  const int status = ::glob(pattern.c_str(), 0, nullptr, &found);
+  std::vector<std::string> out;
+  for (std::size_t k = 0; status == 0 && k < found.gl_pathc; ++k) out.emplace_back(found.gl_pathv[k]);
+  ::globfree(&found);
+  if (out.empty()) throw UsageError("'" + pattern + "' names no file");
+  return out;
 }
 
 std::vector<std::string> in_series_order(std::vector<std::string> paths) {

@@ -41,4 +41,28 @@ case "$header" in *Lx:R:3* | *Dx:R:3* | *omegaz:R:1*) fail "vectors of tensor ro
 # omega's three values in x, y, z order: 0.1 0.2 0.3 follow radius.
 sed -n 3p "$work/out" | awk '{ for (k = 1; k <= NF; k++) if ($k == 0.1 && $(k + 1) == 0.2 && $(k + 2) == 0.3) ok = 1 } END { exit !ok }' &&
   pass || fail "omega not in x, y, z order: $(sed -n 3p "$work/out" | cut -c1-200)"
+# 26. A VTK file without its box: a shear rate there says it has no images; --box-from (the
+# run's extended XYZ, matched by step) and --box give the gradients of the file with the box.
+"$TOOLS/kin-convert" -q --frames 1 s.xyz nb.vtp && rm nb_boundingBox.vt?
+expect_status 0 "$TOOLS/kin-gradient" --gdot 0.1 nb.vtp -o nb.xyz
+expect_stderr_has "the box is not periodic along y: no Lees-Edwards images, only the affine flow uses it"
+"$TOOLS/kin-gradient" -q --frames 1 s.xyz | "$TOOLS/kin-convert" -q --columns id,Lxx,Lxy,Lyx,Lyy - direct.xyz
+expect_status 0 bash -o pipefail -c "'$TOOLS/kin-gradient' --box-from s.xyz nb.vtp | '$TOOLS/kin-convert' -q --columns id,Lxx,Lxy,Lyx,Lyy - boxed.xyz"
+expect_stderr_has "box: boxes from s.xyz, matched by step"
+grep -q "a non-periodic box around the points" "$work/err" && fail "the made-up box is still noted: $(cat "$work/err")" || pass
+cmp -s <(tail -n +3 direct.xyz) <(tail -n +3 boxed.xyz) && pass || fail "--box-from: other gradients than the file with its box"
+[ "$(sed -n 2p direct.xyz | grep -o 'Lattice="[^"]*"')" = "$(sed -n 2p boxed.xyz | grep -o 'Lattice="[^"]*"')" ] && pass ||
+  fail "--box-from: another box: $(sed -n 2p boxed.xyz | cut -c1-120)"
+"$TOOLS/kin-convert" -q --frames 0 field3d.dump f3.vtp && rm f3_boundingBox.vt?
+"$TOOLS/kin-gradient" -q --gdot 0 field3d.dump | "$TOOLS/kin-convert" -q --columns id,Lxz,Lzz - direct3.xyz
+expect_status 0 bash -o pipefail -c "'$TOOLS/kin-gradient' -q --gdot 0 --box 0:10,0:10,0:10 f3.vtp | '$TOOLS/kin-convert' -q --columns id,Lxz,Lzz - boxed3.xyz"
+cmp -s <(tail -n +3 direct3.xyz) <(tail -n +3 boxed3.xyz) && pass || fail "--box: other gradients than the dump with its box"
+expect_status 0 "$TOOLS/kin-convert" --periodic x,y field3d.dump -
+sed -n 2p "$work/out" | grep -q 'pbc="T T F"' && pass || fail "--periodic x,y: $(sed -n 2p "$work/out" | grep -o 'pbc="[^"]*"')"
+expect_status 2 "$TOOLS/kin-pdf" -c vx --periodic x,w field3d.dump
+expect_stderr "kin-pdf: error: --periodic: expected axes like 'x,y' (or 'none'), got 'x,w'"
+expect_status 2 "$TOOLS/kin-pdf" -c vx --box 10,-1 field3d.dump
+expect_stderr "kin-pdf: error: --box: the edge along y is not positive in '10,-1'"
+expect_status 1 "$TOOLS/kin-pdf" -c vx --box-from field3d.dump s.xyz
+expect_stderr_has "kin-pdf: error: s.xyz: frame 0: no box for step"
 finish

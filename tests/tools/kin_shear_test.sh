@@ -16,7 +16,7 @@ expect_status 1 "$TOOLS/kin-shear" "${small[@]}" -o /nonexistent/run.xyz
 grep -q "^kin-shear: error: .*nonexistent" "$work/err" && pass || fail "unwritable output: $(cat "$work/err")"
 expect_status 2 "$TOOLS/kin-shear" --restart -o run.xyz
 expect_status 1 "$TOOLS/kin-shear" --restart --checkpoint nosuch.ckpt -o run.xyz
-expect_stderr "kin-shear: error: nosuch.ckpt: cannot open the checkpoint"
+expect_stderr "kin-shear: error: nosuch.ckpt: cannot open the checkpoint: No such file or directory"
 expect_status 2 "$TOOLS/kin-shear" --restart --checkpoint nosuch.ckpt -I 0.1 -o run.xyz
 echo "not a checkpoint" > bad.ckpt
 expect_status 1 "$TOOLS/kin-shear" --restart --checkpoint bad.ckpt -o run.xyz

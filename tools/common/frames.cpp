@@ -43,6 +43,23 @@ void add_frame_input(CLI::App& app, FrameInput& input) {
       ->check(CLI::IsMember({"stride", "block"}))
       ->type_name("stride|block");
   add_dimension_option(app, input.dim);
+  add_box_options(app, input);
+}
+
+void add_box_options(CLI::App& app, FrameInput& input) {
+  app.add_option("--box", input.box,
+                 "One box for every frame, for files that hold none (YADE's VTK) or the wrong one: "
+                 "XLO:XHI,YLO:YHI[,ZLO:ZHI][,xy=T,xz=T,yz=T] or LX,LY[,LZ] (lo at 0); periodic unless --periodic "
+                 "says otherwise")
+      ->type_name("BOX");
+  app.add_option("--box-from", input.box_from,
+                 "The boxes of another file or series of the same run (a LAMMPS/LIGGGHTS text dump, quoted if a "
+                 "glob: 'post/dump*.txt'), matched by step, periodicity included")
+      ->type_name("FILE");
+  app.add_option("--periodic", input.periodic,
+                 "The periodic axes of whatever box the frames have, e.g. x,y (VTK box files hold extents only), "
+                 "or none")
+      ->type_name("AXES");
 }
 
 void add_dimension_option(CLI::App& app, int& dim) {
@@ -55,6 +72,15 @@ void add_dimension_option(CLI::App& app, int& dim) {
 FrameSource::FrameSource(const CLI::App& app, const FrameInput& input) : app_(app), input_(input) {
   check_outputs(input.paths);
   formats::check_inputs_distinct(input.paths);
+  // (Tools with inputs of their own, kin-convert among them, may not declare these options.)
+  const auto given = [&app](const char* name) {
+    const CLI::Option* o = app.get_option_no_throw(name);
+    return o != nullptr && o->count() > 0;
+  };
+  if (given("--box") && given("--box-from")) throw CLI::ValidationError("--box", "give --box or --box-from, not both");
+  if (given("--box")) boxes_.set_box(formats::parse_box(input.box));
+  if (given("--periodic")) boxes_.set_periodic(formats::parse_periodic_axes(input.periodic));
+  if (given("--box-from")) boxes_.read_boxes_from(formats::expand_glob(input.box_from));
   std::size_t dropped = 0;
   paths_ = formats::in_series_order(formats::without_box_files(input.paths, dropped));
   if (dropped > 0) {
@@ -110,11 +136,23 @@ bool FrameSource::next(Frame& frame) {
       }
       if (got) {
         part_.add(reader_->identity(), file_index_);
+        std::string boxed;
+        try {
+          boxed = boxes_.apply(frame);
+        } catch (const Error& e) {
+          throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": " + e.what());
+        }
+        if (!boxed.empty() && !said_box_) {
+          info("box: " + boxed);
+          said_box_ = true;
+        }
         ++index_, ++file_index_, ++used_, ++selected_;
         // What the user should know of how the input was read, once each.
         for (const auto* list : {&reader_->notes(), &reader_->warnings()}) {
           for (const auto& text : *list) {
             if (std::find(said_.begin(), said_.end(), text) != said_.end()) continue;
+            // A box made up around the points is not the frame's when --box or --box-from gave one.
+            if (boxes_.gives_box() && text.find(formats::kBoxAroundPointsNote) != std::string::npos) continue;
             said_.push_back(text);
             if (list == &reader_->warnings()) {
               warn(reader_->name() + ": " + text);
@@ -337,6 +375,10 @@ double resolve_shear_rate(Frame& frame, ShearRateOption& option, bool required) 
   }
   if (!option.value.empty() || frame.box.sheared) frame.box.set_shear(rate);
   frame.box.require_xy_shear();
+  // A box not periodic along y (a VTK file without its box) has no Lees-Edwards images.
+  if (rate != 0.0 && !frame.box.periodic[1]) {
+    source += "; the box is not periodic along y: no Lees-Edwards images, only the affine flow uses it";
+  }
   if (!option.said.exchange(true)) info("shear rate: " + source);
   return rate;
 }

@@ -11,6 +11,7 @@
 
 #include "common/cli.hpp"
 #include "common/outputs.hpp"
+#include "kin/formats/box_override.hpp"
 #include "kin/formats/format.hpp"
 #include "kin/part.hpp"
 
@@ -34,10 +35,14 @@ struct FrameInput {
   // Positions are always there; add "radius" when the diameter may come from it.
   std::vector<std::string> columns;
   int dim = 0;  // --dim: 2 or 3 when the user says, 0 from the input
+  // --box, --box-from, --periodic: the box of frames whose files hold none or hold it wrong.
+  std::string box, box_from, periodic;
 };
 void add_frame_input(CLI::App& app, FrameInput& input);
 // --dim 2|3 (add_frame_input declares it; for tools with inputs of their own).
 void add_dimension_option(CLI::App& app, int& dim);
+// --box, --box-from, --periodic (add_frame_input declares them; for tools with inputs of their own).
+void add_box_options(CLI::App& app, FrameInput& input);
 
 // The selected frames of every input, in order, one at a time; inputs that are one numbered
 // series (dump.200.txt, dump.1000.txt) in the order of their numbers. Prints usage instead of
@@ -69,6 +74,8 @@ class FrameSource {
   std::int64_t selected_ = 0;                      // frames --frames selected so far
   std::int64_t block_first_ = 0, block_end_ = -1;  // --shard-by block: this part's selected frames
   PartRecord part_;
+  formats::BoxOverride boxes_;
+  bool said_box_ = false;
 };
 
 // Calls fn for each frame of a FrameSource, with its index in its file. An error fn throws

@@ -17,6 +17,11 @@ struct SeriesName {
 };
 std::optional<SeriesName> series_name(std::string_view path);
 
+// The files a shell glob names (sorted; the pattern itself when it has no wildcard), for options
+// that take a series as one argument ('--box-from "run/dump.*.txt"'). Throws kin::UsageError
+// when it names none.
+std::vector<std::string> expand_glob(const std::string& pattern);
+
 // Inputs that are one numbered series in the order of their numbers; any others as given.
 std::vector<std::string> in_series_order(std::vector<std::string> paths);
 
