@@ -83,6 +83,14 @@ bool names_regular_file(const std::string& path) {
   return ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
 }
 
+// Whether an output is a regular file (through its name or descriptor) or a name not yet a file.
+bool regular_or_new(const std::string& path) {
+  struct stat st {};
+  const int fd = own_descriptor(path);
+  if ((fd >= 0 ? ::fstat(fd, &st) : ::stat(path.c_str(), &st)) != 0) return fd < 0;
+  return S_ISREG(st.st_mode);
+}
+
 // The files an output writes besides itself: a VTK file's box files; for a .pvd, its pieces
 // are matched by name (matches_collection_piece), their number unknown until written.
 std::vector<std::string> files_written(const std::string& output) {
@@ -214,8 +222,10 @@ void check_outputs(const std::vector<Output>& outputs, const std::vector<std::st
     }
     for (std::size_t j = 0; j < k; ++j) {
       const Output& p = outputs[j];
-      if (p.path.empty() || (p.path == "-" && o.path == "-")) continue;
-      if (identity(p.path) == identity(o.path) && (o.path != "-" || names_regular_file(o.path))) {
+      // Only files that are replaced whole destroy each other: two outputs to /dev/null, or to
+      // one pipe, are written through.
+      if (p.path.empty() || !regular_or_new(p.path) || !regular_or_new(o.path)) continue;
+      if (identity(p.path) == identity(o.path)) {
         throw UsageError(p.option + " and " + o.option + " are the same file (" + shown(o) +
                          "): one output would destroy the other");
       }

@@ -90,6 +90,8 @@ expect_stderr_has "--report a.xyz is a.xyz, an input"
 expect_status 2 "$TOOLS/kin-zones" -c vx --report X.xyz -o X.xyz a.xyz
 expect_stderr "kin-zones: error: -o and --report are the same file (X.xyz): one output would destroy the other"
 [ ! -e X.xyz ] && pass || fail "a refused run left X.xyz"
+# Outputs written through (a device) do not destroy each other: stdout and --report both /dev/null.
+expect_status 0 sh -c "'$TOOLS/kin-zones' -c vx --report /dev/null a.xyz > /dev/null"
 unchanged a.xyz
 expect_status 2 "$TOOLS/kin-merge" -o p1.tsv p1.tsv
 expect_stderr_has "-o p1.tsv is p1.tsv, an input"
