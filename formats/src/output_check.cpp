@@ -224,7 +224,10 @@ void check_outputs(const std::vector<Output>& outputs, const std::vector<std::st
       const Output& p = outputs[j];
       // Only files that are replaced whole destroy each other: two outputs to /dev/null, or to
       // one pipe, are written through.
-      if (p.path.empty() || !regular_or_new(p.path) || !regular_or_new(o.path)) continue;
+      // Two "-" are the tool's to sort out (kin-zones --report - --report-only writes one).
+      if (p.path.empty() || (p.path == "-" && o.path == "-") || !regular_or_new(p.path) || !regular_or_new(o.path)) {
+        continue;
+      }
       if (identity(p.path) == identity(o.path)) {
         throw UsageError(p.option + " and " + o.option + " are the same file (" + shown(o) +
                          "): one output would destroy the other");
