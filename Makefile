@@ -62,8 +62,8 @@ test-asan: deps
 # corrupt files, and its huge allocations from corrupt headers return null, as in production.
 # libhdf5 1.10 itself hangs and crashes on some corrupt files (seen: an endless loop in
 # H5HG_read under H5Aread, a null memcpy in H5F__accum_read): for the H5MD target the run goes
-# on past them, keeping each as an artifact in $(FUZZ_BUILD) to be read (a kin:: frame in its
-# stack is ours to fix).
+# on past them, keeping each as an artifact in $(FUZZ_BUILD), and fuzz/triage_h5md.sh runs each
+# again: a crash whose own frame is kin's fails the target, libhdf5's are listed.
 H5MD_FUZZ_FLAGS = -fork=1 -ignore_timeouts=1 -ignore_ooms=1 -ignore_crashes=1
 
 fuzz: build
@@ -77,7 +77,8 @@ fuzz: build
 	  extra=""; [ $$t = h5md ] && extra="$(H5MD_FUZZ_FLAGS)"; \
 	  echo "fuzz_$$t: $(FUZZ_SECONDS) s"; \
 	  ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=0 $(FUZZ_BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=4096 -detect_leaks=0 -max_len=262144 -timeout=10 $$extra \
-	    -artifact_prefix=$(FUZZ_BUILD)/fuzz_$$t- $(FUZZ_BUILD)/corpus/$$t $$seeds || exit 1; \
+	    -artifact_prefix=$(FUZZ_BUILD)/fuzz_$$t- $(FUZZ_BUILD)/corpus/$$t $$seeds || [ $$t = h5md ] || exit 1; \
+	  if [ $$t = h5md ]; then bash fuzz/triage_h5md.sh $(FUZZ_BUILD)/fuzz/fuzz_h5md $(FUZZ_BUILD)/fuzz_h5md-crash-* || exit 1; fi; \
 	done
 
 bench: build
