@@ -21,6 +21,9 @@ SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
 all: deps build
 	$(MAKE) -C examples/paper -j$(JOBS) TOOLS=$(abspath $(BUILD))/tools
+	@echo "kin: the quick reproduction is in examples/paper/out/quick: figures fig1.png ... fig9.png," \
+	  "the fitted exponents beside the paper's in results.md (and results.tsv), every measured number" \
+	  "with its block error in summary.tsv"
 
 deps:
 	@missing=$$(for p in $(DEB_PACKAGES); do \
