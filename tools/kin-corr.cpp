@@ -71,7 +71,11 @@ int main(int argc, char** argv) {
   app.add_option("--width", width, "Coarse-graining length l, in d")
       ->capture_default_str()
       ->check(kin::tools::positive());
-  app.add_option("--max", max, "Largest separation D, in d")->capture_default_str()->check(kin::tools::positive());
+  app.add_option("--max", max,
+                 "Largest separation D, in d: past half the box height (C of the periodic image) refused; the "
+                 "default is cut to it (said, and max_cut= in the table)")
+      ->capture_default_str()
+      ->check(kin::tools::positive());
   app.add_option("--step", step, "Step of D, in d")->capture_default_str()->check(kin::tools::positive());
   app.add_flag("--map", map, "Write the correlation map (3D for 3D frames) instead of C(D) along y");
   app.add_option("--grid", spacing, "Grid spacing of the map, in d")

@@ -112,7 +112,9 @@ int main(int argc, char** argv) {
   std::string cells = "exact";
   kin::tools::add_frame_input(app, input);
   app.add_option("-c,--columns", column_list, "Columns (comma-separated), e.g. eps_s,w,eps_v");
-  app.add_option("--widths", width_list, "Cell widths in d: a list and/or FIRST:LAST:STEP ranges")
+  app.add_option("--widths", width_list,
+                 "Cell widths in d: a list and/or FIRST:LAST:STEP ranges. With exact cells, a width past the box's "
+                 "shortest edge is refused; the default is cut to it (said, and widths_cut= in the table)")
       ->capture_default_str();
   app.add_option("--threshold", threshold_list, "Thresholds for W0 (comma-separated)")->capture_default_str();
   app.add_option("--ddof", ddof, "Delta degrees of freedom of a cell's standard deviation")

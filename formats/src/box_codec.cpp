@@ -33,8 +33,11 @@ void normalise_2d(Box& box) {
 
 void box_around_points(Frame& frame) {
   Box& b = frame.box;
+  const bool sheared = b.sheared;  // a Lees-Edwards rate the file gave still drives the affine flow
+  const double rate = b.shear_rate;
   b = Box{};
   b.periodic = {false, false, false};
+  if (sheared) b.set_shear(rate);
   const std::size_t n = frame.size();
   for (int a = 0; a < 3; ++a) {
     const std::string axis(1, "xyz"[a]);

@@ -61,34 +61,29 @@ struct Identity {
   bool operator==(const Identity&) const = default;
 };
 
-Identity identity(const std::string& path) {
+// What a path is: through the descriptor it names ("-", /dev/fd/N), else the file at it;
+// nullopt when there is none.
+std::optional<struct stat> status(const std::string& path) {
   struct stat st {};
   const int fd = own_descriptor(path);
-  if ((fd >= 0 ? ::fstat(fd, &st) : ::stat(path.c_str(), &st)) == 0) return {st.st_dev, st.st_ino, {}};
+  if ((fd >= 0 ? ::fstat(fd, &st) : ::stat(path.c_str(), &st)) != 0) return std::nullopt;
+  return st;
+}
+
+Identity identity(const std::string& path) {
+  if (const auto st = status(path)) return {st->st_dev, st->st_ino, {}};
   std::error_code ec;
   return {0, 0, fs::weakly_canonical(path, ec).string()};
 }
 
-bool exists(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0;
-}
+bool exists(const std::string& path) { return status(path).has_value(); }
 
-// Whether stdout (or a descriptor) is a regular file: only then can it be one of the inputs
-// (a pipe or terminal is never a file that is read).
-bool names_regular_file(const std::string& path) {
-  struct stat st {};
-  const int fd = own_descriptor(path);
-  if (fd < 0) return true;
-  return ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
-}
-
-// Whether an output is a regular file (through its name or descriptor) or a name not yet a file.
+// Whether an output is a regular file (through its name or descriptor) or a name not yet a
+// file: only such an output is replaced whole, and can destroy an input or another output (a
+// pipe, a terminal or /dev/null is written through).
 bool regular_or_new(const std::string& path) {
-  struct stat st {};
-  const int fd = own_descriptor(path);
-  if ((fd >= 0 ? ::fstat(fd, &st) : ::stat(path.c_str(), &st)) != 0) return fd < 0;
-  return S_ISREG(st.st_mode);
+  const auto st = status(path);
+  return st ? S_ISREG(st->st_mode) : own_descriptor(path) < 0;
 }
 
 // The files an output writes besides itself: a VTK file's box files; for a .pvd, its pieces
@@ -189,33 +184,35 @@ std::vector<std::string> files_read(const std::string& input) {
 }
 
 void check_outputs(const std::vector<Output>& outputs, const std::vector<std::string>& inputs, bool force) {
-  std::vector<std::pair<std::string, Identity>> read;  // (input named, file it reads)
+  struct Read {
+    std::string input, file;  // the input named, a file reading it opens
+    Identity id;
+  };
+  std::vector<Read> read;
   for (const auto& input : inputs) {
     for (const auto& f : files_read(input)) {
-      if (exists(f)) read.emplace_back(input, identity(f));
+      if (exists(f)) read.push_back({input, f, identity(f)});
     }
   }
   for (std::size_t k = 0; k < outputs.size(); ++k) {
     const Output& o = outputs[k];
     if (o.path.empty()) continue;
-    if (names_regular_file(o.path)) {
+    if (regular_or_new(o.path)) {
       for (const auto& written : files_written(o.path)) {
-        if (own_descriptor(written) < 0 && !exists(written)) continue;
+        if (!exists(written)) continue;
         const Identity id = identity(written);
-        for (const auto& [input, file] : read) {
-          if (file != id) continue;
+        for (const auto& r : read) {
+          if (r.id != id) continue;
           const std::string what = written == o.path ? "" : " (its file " + written + ")";
-          throw UsageError(o.option + " " + shown(o) + what + " is " + (input == "-" ? "stdin" : input) +
+          throw UsageError(o.option + " " + shown(o) + what + " is " + (r.input == "-" ? "stdin" : r.input) +
                            ", an input: it would be destroyed before it is read (name another output)");
         }
       }
       if (lower(fs::path(o.path).extension().string()) == ".pvd") {
-        for (const auto& input : inputs) {
-          for (const auto& f : files_read(input)) {
-            if (matches_collection_piece(o.path, f)) {
-              throw UsageError(o.option + " " + o.path + " would write its pieces over the input " + f +
-                               " (name another output)");
-            }
+        for (const auto& r : read) {
+          if (matches_collection_piece(o.path, r.file)) {
+            throw UsageError(o.option + " " + o.path + " would write its pieces over the input " + r.file +
+                             " (name another output)");
           }
         }
       }

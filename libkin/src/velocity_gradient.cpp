@@ -62,9 +62,9 @@ void gradients(Frame& frame, std::span<const NeighbourPair> pairs, const Velocit
     ++count[p.j];
   }
 
-  std::size_t too_few = 0, singular = 0;
+  std::size_t too_few = 0, singular = 0, nan_velocities = 0;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-#pragma omp parallel for schedule(static) reduction(+ : too_few, singular)
+#pragma omp parallel for schedule(static) reduction(+ : too_few, singular, nan_velocities)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     if (count[i] < o.min_neighbours) {
@@ -79,13 +79,12 @@ void gradients(Frame& frame, std::span<const NeighbourPair> pairs, const Velocit
       continue;
     }
     L[i] = (L[i] * R[i].inverse()).eval();  // L = (sum v r^T)(sum r r^T)^-1 = F^T of eq. (4)
+    // The other NaNs written: a NaN velocity reaches the grain and its neighbours.
+    if (L[i].hasNaN()) ++nan_velocities;
   }
   counts.too_few_neighbours = too_few;
   counts.near_singular = singular;
-  // The other NaNs written: a NaN velocity reaches the grain and its neighbours.
-  std::size_t nan_total = 0;
-  for (std::size_t i = 0; i < n; ++i) nan_total += L[i].hasNaN() ? 1 : 0;
-  counts.nan_velocities = nan_total - too_few - singular;
+  counts.nan_velocities = nan_velocities;
 
   // Columns.
   for (int a = 0; a < D; ++a) {
