@@ -18,6 +18,7 @@ add_library(formats
   src/open.cpp
   src/output_check.cpp
   src/row_parser.cpp
+  src/frame_source.cpp
   src/series.cpp
   src/table_header.cpp
   src/table_reader.cpp

@@ -5,6 +5,7 @@ add_library(kin
   src/box.cpp
   src/correlation.cpp
   src/correlation_columns.cpp
+  src/defaults.cpp
   src/frame.cpp
   src/table.cpp
   src/grains.cpp
@@ -13,10 +14,17 @@ add_library(kin
   src/memory.cpp
   src/moments.cpp
   src/neighbours.cpp
+  src/pairs.cpp
   src/part.cpp
   src/number_format.cpp
   src/power_law.cpp
   src/rev.cpp
+  src/statistic.cpp
+  src/statistics/correlation.cpp
+  src/statistics/pdf.cpp
+  src/statistics/rev.cpp
+  src/statistics/zones.cpp
+  src/units.cpp
   src/velocity_gradient.cpp
   src/zones.cpp
 )

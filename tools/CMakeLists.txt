@@ -1,5 +1,5 @@
-add_library(kin_tools_common STATIC common/cli.cpp common/frames.cpp common/outputs.cpp common/units.cpp common/statistics/shared.cpp
-            common/statistics/pdf.cpp common/statistics/rev.cpp common/statistics/corr.cpp common/statistics/zones.cpp)
+add_library(kin_tools_common STATIC common/cli.cpp common/filter.cpp common/frame_loop.cpp common/input_options.cpp common/physics_options.cpp common/outputs.cpp common/units.cpp common/statistics.cpp common/statistic_options.cpp
+)
 target_include_directories(kin_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kin_tools_common PUBLIC kin::kin kin::formats CLI11::CLI11 PRIVATE OpenMP::OpenMP_CXX)
 target_compile_definitions(kin_tools_common PRIVATE KIN_VERSION="${PROJECT_VERSION}")

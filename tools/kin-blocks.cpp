@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
       for (const auto& path : paths) {
         const kin::Table table = kin::formats::read_table(path);
         try {
-          kin::tools::merge_parts(seen, kin::tools::read_part(table));
+          kin::merge_parts(seen, kin::read_part(table));
         } catch (const kin::Error& e) {
           throw kin::Error(path + ": " + e.what() + " (the blocks must be distinct parts of the frames)");
         }

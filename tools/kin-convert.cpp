@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
         throw CLI::ValidationError("--axes", e.what());
       }
     }
-    kin::tools::FrameSource source(app, input);
+    kin::tools::FrameSource source = kin::tools::open_frames(app, input);
     kin::Frame frame;
     if (!source.next(frame)) return 0;
     auto writer = kin::formats::open_writer(output, *format);

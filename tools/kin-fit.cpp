@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
         if (!n.empty() && !frame.has(n)) throw kin::Error("no column '" + n + "' in the input");
       }
       // Real or integer columns (a table's counts), as numbers.
-      const auto xs = kin::tools::column_values(frame, xname), ys = kin::tools::column_values(frame, yname);
-      const auto es = weighted ? kin::tools::column_values(frame, error_name) : std::vector<double>(frame.size(), 0.0);
+      std::vector<double> x_buffer, y_buffer, e_buffer(weighted ? 0 : frame.size(), 0.0);
+      const auto xs = frame.numbers(xname, x_buffer), ys = frame.numbers(yname, y_buffer);
+      const auto es = weighted ? frame.numbers(error_name, e_buffer) : std::span<const double>(e_buffer);
       for (std::size_t i = 0; i < frame.size(); ++i) {
         if (std::isnan(xs[i]) || std::isnan(ys[i]) || std::isnan(es[i])) continue;
         // Named by the row, which the fit's own count of points (NaN rows left out) is not.

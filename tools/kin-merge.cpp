@@ -1,6 +1,7 @@
 // kin-merge: tables of parts of the frames added up into the table of all of them.
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "kin/error.hpp"
 #include "kin/formats/output_check.hpp"
 #include "kin/formats/table.hpp"
+#include "kin/statistic.hpp"
 
 namespace {
 
@@ -19,55 +21,43 @@ std::string tool_of(const kin::Table& table) {
   return t ? *t : "(no tool)";
 }
 
-// Reads the tables one at a time as R (a hundred 3D maps need not fit in memory together),
-// merges them in the order given, writes the result.
-template <class R>
-void merge_all(kin::Table first, const std::vector<std::string>& paths, const std::string& output) {
-  const std::string tool = tool_of(first);
-  R merged = R::read(first);
-  first = kin::Table();
-  for (std::size_t k = 1; k < paths.size(); ++k) {
-    const kin::Table table = kin::formats::read_table(paths[k]);
-    if (tool_of(table) != tool) {
-      throw kin::Error(paths[k] + ": a " + tool_of(table) + " table, the first is a " + tool + " table");
-    }
-    try {
-      merged.merge(R::read(table));
-    } catch (const kin::Error& e) {
-      throw kin::Error(paths[k] + ": " + e.what());
-    }
+// "kin-pdf (pdf), kin-rev (rev), ...": what kin-merge adds.
+std::string known_statistics() {
+  std::string out;
+  for (const auto& kind : kin::statistic_kinds()) {
+    if (!out.empty()) out += ", ";
+    out += kind.tool.empty() ? kind.name : kind.tool + " (" + kind.name + ")";
   }
-  kin::tools::TableWriter out(tool, output);
-  out.meta("inputs", kin::tools::inputs_text(paths, "tables"));
-  merged.write(out);
-  out.close();
+  return out;
 }
 
-// The tables at paths (one statistic over parts of the frames) merged into output.
+// The tables at paths (one statistic over parts of the frames) merged into output, read one at a
+// time (a hundred 3D maps need not fit in memory together) and merged in the order given.
 void merge_tables(const std::vector<std::string>& paths, const std::string& output) {
-  kin::Table first = kin::formats::read_table(paths[0]);
-  const std::string tool = tool_of(first);
-  try {
-    if (tool == "kin-pdf") {
-      merge_all<kin::tools::PdfResult>(std::move(first), paths, output);
-    } else if (tool == "kin-rev") {
-      merge_all<kin::tools::RevResult>(std::move(first), paths, output);
-    } else if (tool == "kin-corr") {
-      merge_all<kin::tools::CorrResult>(std::move(first), paths, output);
-    } else if (tool == "kin-zones") {
-      merge_all<kin::tools::ZonesResult>(std::move(first), paths, output);
-    } else {
-      throw kin::Error(paths[0] + ": a " + tool +
-                       " table: kin-merge adds kin-pdf, kin-rev, kin-corr and kin-zones tables");
+  std::unique_ptr<kin::Statistic> merged;
+  std::string tool;
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    try {
+      const kin::Table table = kin::formats::read_table(paths[k]);
+      if (k == 0) {
+        tool = tool_of(table);
+        if (!kin::statistic_name(table)) {
+          throw kin::Error("a " + tool + " table: kin-merge adds the tables of statistics (" + known_statistics() +
+                           ")");
+        }
+        merged = kin::read_statistic(table);
+        continue;
+      }
+      if (tool_of(table) != tool) throw kin::Error("a " + tool_of(table) + " table, the first is a " + tool + " table");
+      merged->merge(*kin::read_statistic(table));
+    } catch (const kin::Error& e) {
+      const std::string what = e.what();
+      // Errors the reader raised name the table already.
+      if (what.rfind(paths[k] + ":", 0) == 0) throw;
+      throw kin::Error(paths[k] + ": " + what);
     }
-  } catch (const kin::Error& e) {
-    const std::string what = e.what();
-    // Errors reading the first table name it; the others name theirs already.
-    bool named = false;
-    for (const auto& p : paths) named = named || what.rfind(p + ":", 0) == 0;
-    if (named) throw;
-    throw kin::Error(paths[0] + ": " + what);
   }
+  kin::tools::write_statistic(*merged, tool, kin::tools::inputs_text(paths, "tables"), output);
 }
 
 // The names of the tables (*.tsv, *.tsv.gz) in a folder, sorted.

@@ -5,7 +5,7 @@
 #include "common/frames.hpp"
 #include "common/table.hpp"
 #include "kin/grains.hpp"
-#include "kin/neighbours.hpp"
+#include "kin/pairs.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -49,17 +49,15 @@ int main(int argc, char** argv) {
         table.columns(names);
         started = true;
       }
-      const auto z = three ? frame.real("z") : std::span<const double>();
-      const auto pairs = kin::find_pairs(frame.box, frame.dim, frame.real("x"), frame.real("y"), z, cut);
-      const bool ids = frame.has("id");
-      const auto id = ids ? frame.integer("id") : std::span<const std::int64_t>();
-      const kin::PairVelocities pair_velocity(frame);
-      for (const auto& p : pairs) {
-        const kin::Vec3 dv = pair_velocity(p);
-        table.cell(index).cell(ids ? id[p.i] : std::int64_t{p.i}).cell(ids ? id[p.j] : std::int64_t{p.j});
-        for (int a = 0; a < frame.dim; ++a) table.cell(p.dr[a]);
-        table.cell(std::sqrt(p.dr[0] * p.dr[0] + p.dr[1] * p.dr[1] + p.dr[2] * p.dr[2]));
-        for (int a = 0; a < frame.dim; ++a) table.cell(dv[a]);
+      const kin::Frame pairs = kin::pair_frame(frame, cut, neighbours.diameter);
+      const auto i = pairs.integer("i"), j = pairs.integer("j");
+      std::vector<std::span<const double>> reals;
+      for (const char* n : {"rx", "ry", "rz", "r", "dvx", "dvy", "dvz"}) {
+        if (pairs.has(n)) reals.push_back(pairs.real(n));
+      }
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        table.cell(index).cell(i[k]).cell(j[k]);
+        for (const auto& column : reals) table.cell(column[k]);
         table.end_row();
       }
     });

@@ -1,6 +1,5 @@
 // kin-zones: hot and cold zones (the paper's Fig. 6 j-l) and whether those of several columns
 // coincide.
-#include <cmath>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -8,9 +7,9 @@
 
 #include "common/cli.hpp"
 #include "common/frames.hpp"
+#include "common/statistic_options.hpp"
 #include "common/statistics.hpp"
-#include "kin/error.hpp"
-#include "kin/zones.hpp"
+#include "kin/statistics/zones.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -26,14 +25,11 @@ int main(int argc, char** argv) {
   kin::tools::FrameInput input;
   kin::tools::FrameOutput output;
   kin::tools::Verbosity verbosity;
-  std::string column_list, report;
-  double k = 2.0;
+  kin::tools::ZonesOptions options;
+  std::string report;
   kin::tools::add_frame_input(app, input);
   kin::tools::add_frame_output(app, output);
-  app.add_option("-c,--columns", column_list, "Columns (comma-separated), e.g. eps_s,w,eps_v")->required();
-  app.add_option("-k", k, "Outliers lie beyond K standard deviations")
-      ->capture_default_str()
-      ->check(kin::tools::positive());
+  kin::tools::add_zones_options(app, options);
   app.add_option("--report", report, "Write the outlier fractions and coincidences to FILE (TSV)");
   kin::tools::declare_output(app, "--report", report);
   bool report_only = false;
@@ -42,7 +38,8 @@ int main(int argc, char** argv) {
                "sending the frames to /dev/null)");
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
-    const auto names = kin::tools::column_list("--columns", column_list);
+    const kin::ZonesSettings settings = kin::tools::zones_settings(options);
+    const auto& names = settings.columns;
     if (report_only && report.empty()) throw CLI::ValidationError("--report-only", "needs --report FILE");
     if (report_only && output.path != "-") throw CLI::ValidationError("--report-only", "writes no frames for -o");
     if (report == "-" && output.path == "-" && !report_only) {
@@ -52,38 +49,26 @@ int main(int argc, char** argv) {
     // fails the run before the frames are written.
     std::optional<kin::tools::TableWriter> table;
     if (!report.empty()) table.emplace("kin-zones", report);
-    kin::Coincidence coincidence(names.size());  // counts: the order frames come in does not matter
-    std::mutex coincidence_lock;
+    kin::ZonesStatistic statistic(settings);  // counts: the order of frames does not matter
+    std::mutex statistic_lock;
     // Flags a frame's outliers and counts them; with zone columns, adds those to the frame.
     const auto zones = [&](kin::Frame& frame, bool zone_columns) {
-      std::vector<std::vector<std::int8_t>> flags;
-      std::vector<std::vector<bool>> valid;
-      for (const auto& name : names) {
-        kin::tools::require_column(frame, name, input);
-        const auto values = frame.real(name);
-        flags.push_back(kin::outlier_flags(values, k));
-        valid.emplace_back(values.size());
-        for (std::size_t i = 0; i < values.size(); ++i) valid.back()[i] = !std::isnan(values[i]);
-      }
+      const auto flags = statistic.flags(frame);
       for (std::size_t a = 0; a < names.size() && zone_columns; ++a) {
         auto zone = frame.add_integer(names[a] + "_zone");
-        for (std::size_t i = 0; i < zone.size(); ++i) zone[i] = flags[a][i];
+        for (std::size_t i = 0; i < zone.size(); ++i) zone[i] = flags.zone[a][i];
       }
-      const std::lock_guard lock(coincidence_lock);
-      coincidence.add(flags, valid);
+      const std::lock_guard lock(statistic_lock);
+      statistic.add_flags(flags);
     };
-    kin::PartRecord part;
     if (report_only) {
       input.columns = names;
-      part = kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) { zones(frame, false); });
+      statistic.set_part(
+          kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t) { zones(frame, false); }));
     } else {
-      part = kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) { zones(frame, true); });
+      statistic.set_part(kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) { zones(frame, true); }));
     }
-    if (!table) return 0;
-    table->meta("inputs", kin::tools::inputs_text(input.paths));
-    kin::tools::ZonesResult result{names, k, coincidence, part};
-    result.write(*table);
-    table->close();
+    if (table) kin::tools::write_statistic(statistic, *table, kin::tools::inputs_text(input.paths));
     return 0;
   });
 }

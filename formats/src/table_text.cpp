@@ -219,6 +219,29 @@ void TableWriter::end_row() {
   }
 }
 
+void TableWriter::write(const Table& table) {
+  table.check();
+  for (const auto& [key, value] : table.meta.entries()) meta(key, value);
+  std::vector<std::pair<std::string, ColumnType>> names;
+  for (const auto& c : table.columns()) names.emplace_back(c.name, c.type());
+  columns(names);
+  for (std::size_t row = 0; row < table.rows(); ++row) {
+    for (const auto& c : table.columns()) {
+      std::visit(
+          [&](const auto& values) {
+            using V = typename std::decay_t<decltype(values)>::value_type;
+            if constexpr (std::is_same_v<V, std::string>) {
+              cell(std::string_view(values[row]));
+            } else {
+              cell(values[row]);
+            }
+          },
+          c.data);
+    }
+    end_row();
+  }
+}
+
 void TableWriter::blank_line() {
   if (next_ != 0) throw Error("a blank line inside a table row");
   buf_ += '\n';

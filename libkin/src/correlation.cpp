@@ -27,16 +27,6 @@ double frame_mean(std::span<const double> v) {
   return m.count() ? m.mean() : 0.0;
 }
 
-// The real column's values (integers converted), for the add(Frame) overloads.
-std::span<const double> values_of(const Frame& frame, std::string_view column, std::vector<double>& converted) {
-  const auto& c = frame.column(column);
-  if (const auto* integers = std::get_if<std::vector<std::int64_t>>(&c.data)) {
-    converted.assign(integers->begin(), integers->end());
-    return converted;
-  }
-  return frame.real(column);
-}
-
 // The checks both correlations make of their arguments; `what` names them in the message.
 // Both sum over periodic and Lees-Edwards images: a box that is not periodic along an axis
 // (VTK files without a box get one around the points) is refused rather than wrapped.
@@ -195,7 +185,7 @@ CorrelationAlongY::CorrelationAlongY(std::vector<double> deltas, double coarse_w
 void CorrelationAlongY::add(const Frame& frame, std::string_view column) {
   std::vector<double> converted;
   add(frame.box, frame.dim, frame.real("x"), frame.real("y"),
-      frame.dim == 3 ? frame.real("z") : std::span<const double>(), values_of(frame, column, converted));
+      frame.dim == 3 ? frame.real("z") : std::span<const double>(), frame.numbers(column, converted));
 }
 
 void CorrelationAlongY::add(const Box& box, int dim, std::span<const double> x, std::span<const double> y,
@@ -366,7 +356,7 @@ CorrelationMap::~CorrelationMap() { delete plans_; }
 void CorrelationMap::add(const Frame& frame, std::string_view column) {
   std::vector<double> converted;
   add(frame.box, frame.dim, frame.real("x"), frame.real("y"),
-      frame.dim == 3 ? frame.real("z") : std::span<const double>(), values_of(frame, column, converted));
+      frame.dim == 3 ? frame.real("z") : std::span<const double>(), frame.numbers(column, converted));
 }
 
 void CorrelationMap::add(const Box& box, int dim, std::span<const double> x, std::span<const double> y,

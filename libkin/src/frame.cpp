@@ -221,4 +221,13 @@ bool operator==(const Frame& a, const Frame& b) {
   return true;
 }
 
+std::span<const double> Frame::numbers(std::string_view name, std::vector<double>& converted) const {
+  const Column& c = column(name);
+  if (const auto* integers = std::get_if<std::vector<std::int64_t>>(&c.data)) {
+    converted.assign(integers->begin(), integers->end());
+    return converted;
+  }
+  return real(name);
+}
+
 }  // namespace kin

@@ -66,14 +66,13 @@ GridAverage grid_average(const Frame& frame, std::string_view column, double cel
   }
   g.sum.assign(static_cast<std::size_t>(cells), 0.0);
   g.count.assign(g.sum.size(), 0);
-  const auto& c = frame.column(column);
-  const auto* integers = std::get_if<std::vector<std::int64_t>>(&c.data);
-  const auto reals = integers ? std::span<const double>() : frame.real(column);
+  std::vector<double> converted;
+  const auto values = frame.numbers(column, converted);
   const auto x = frame.real("x"), y = frame.real("y");
   const auto z = frame.dim == 3 ? frame.real("z") : std::span<const double>();
   const double z_centre = box.centre()[2];
   for (std::size_t i = 0; i < frame.size(); ++i) {
-    const double v = integers ? static_cast<double>((*integers)[i]) : reals[i];
+    const double v = values[i];
     if (std::isnan(v)) continue;
     Vec3 r{x[i], y[i], frame.dim == 3 ? z[i] : z_centre};
     box.wrap_to_cuboid(r);

@@ -55,15 +55,8 @@ RevAccumulator::RevAccumulator(std::vector<double> widths, RevOptions options) :
 }
 
 void RevAccumulator::add(const Frame& frame, std::string_view column) {
-  const auto& c = frame.column(column);
   std::vector<double> converted;
-  std::span<const double> values;
-  if (const auto* integers = std::get_if<std::vector<std::int64_t>>(&c.data)) {
-    converted.assign(integers->begin(), integers->end());
-    values = converted;
-  } else {
-    values = frame.real(column);
-  }
+  const auto values = frame.numbers(column, converted);
   add(frame.box, frame.dim, frame.real("x"), frame.real("y"),
       frame.dim == 3 ? frame.real("z") : std::span<const double>(), values);
 }

@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "kin/formats/frame_source.hpp"
+
 namespace kin::tools {
 
 // Exit statuses: 0 success (and --help), 1 bad data, 2 bad usage.
@@ -33,16 +35,7 @@ void add_verbosity(CLI::App& app, Verbosity& v);
 
 // --frames FIRST:LAST:STEP, 0-based like a Python slice (LAST excluded, each part optional:
 // "::10" is every tenth frame, "5:" from the sixth on).
-struct FrameSelection {
-  std::int64_t first = 0;
-  std::optional<std::int64_t> last;
-  std::int64_t step = 1;
-
-  bool wanted(std::int64_t index) const {
-    return index >= first && (!last || index < *last) && (index - first) % step == 0;
-  }
-  bool past_end(std::int64_t index) const { return last && index >= *last; }
-};
+using FrameSelection = formats::FrameSelection;
 FrameSelection parse_frame_selection(const std::string& text);  // throws CLI::ValidationError
 void add_frames_option(CLI::App& app, FrameSelection& selection);
 

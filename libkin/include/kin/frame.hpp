@@ -94,6 +94,9 @@ class Frame {
   std::span<std::int64_t> integer(std::string_view name);
   std::span<const std::string> text(std::string_view name) const;
   std::span<std::string> text(std::string_view name);
+  // A real or integer column's values as doubles: a view of a real column, an integer one's
+  // values converted into `converted` (integers exactly up to 2^53). Throws as real() does.
+  std::span<const double> numbers(std::string_view name, std::vector<double>& converted) const;
 
   friend bool operator==(const Frame&, const Frame&);
 

@@ -56,7 +56,10 @@ class TableWriter {
   TableWriter& cell(std::int64_t v);
   TableWriter& cell(std::string_view v);
   TableWriter& cell(const char* v) { return cell(std::string_view(v)); }
-  void end_row();     // throws unless every column got its cell
+  void end_row();  // throws unless every column got its cell
+  // A whole table after the header lines given so far: its metadata, columns and rows (a
+  // statistic's table() after "# tool=" and "# inputs=").
+  void write(const Table& table);
   void blank_line();  // between rows (gnuplot's blocks); readers pass over it
   // Writes what is held and commits the file. A table destroyed without close() leaves no
   // file, and nothing on stdout that was still held.

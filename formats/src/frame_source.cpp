@@ -1,0 +1,118 @@
+#include "kin/formats/frame_source.hpp"
+
+#include <algorithm>
+
+#include "kin/error.hpp"
+#include "kin/formats/output_check.hpp"
+#include "kin/formats/series.hpp"
+
+namespace kin::formats {
+
+FrameSource::FrameSource(FrameSourceOptions options) : options_(std::move(options)) {
+  check_inputs_distinct(options_.paths);
+  std::size_t dropped = 0;
+  paths_ = in_series_order(without_box_files(options_.paths, dropped));
+  if (dropped > 0 && options_.tell) {
+    options_.tell(false, std::to_string(dropped) +
+                             " of the inputs (*_boundingBox.*) are the boxes of the VTK files beside them, not "
+                             "frames: read as their boxes");
+  }
+}
+
+FrameSource::FrameSource(FrameSource&&) noexcept = default;
+FrameSource& FrameSource::operator=(FrameSource&&) noexcept = default;
+FrameSource::~FrameSource() = default;
+
+bool FrameSource::in_shard(std::int64_t s) {
+  const Shard& shard = options_.shard;
+  if (shard.whole()) return true;
+  if (!shard.blocks) return s % shard.n == shard.k - 1;
+  if (block_end_ < 0) {
+    // A first pass: how many frames the selection holds, then this part's run of them.
+    std::int64_t total = 0, index_all = 0;
+    for (const auto& path : paths_) {
+      if (path == "-") throw Error("--shard-by block counts the frames first: give files, not stdin");
+      auto r = open_reader(path);
+      while (!options_.frames.past_end(index_all) && r->skip()) total += options_.frames.wanted(index_all++);
+    }
+    block_first_ = total * (shard.k - 1) / shard.n;
+    block_end_ = total * shard.k / shard.n;
+  }
+  return s >= block_first_ && s < block_end_;
+}
+
+// What the user should know of how the input was read, once each.
+void FrameSource::tell_notes() {
+  for (const auto* list : {&reader_->notes(), &reader_->warnings()}) {
+    for (const auto& text : *list) {
+      if (std::find(said_.begin(), said_.end(), text) != said_.end()) continue;
+      // A box made up around the points is not the frame's when the user gave one.
+      if (options_.boxes.gives_box() && text.find(kBoxAroundPointsNote) != std::string::npos) continue;
+      said_.push_back(text);
+      if (options_.tell) options_.tell(list == &reader_->warnings(), reader_->name() + ": " + text);
+    }
+  }
+}
+
+bool FrameSource::next(Frame& frame) {
+  const FrameSelection& frames = options_.frames;
+  while (!frames.past_end(index_)) {
+    if (!reader_) {
+      if (path_ == paths_.size()) break;
+      reader_ = open_reader(paths_[path_]);
+      reader_->select_columns(options_.columns);
+      reader_->set_dimension(options_.dim);
+      file_index_ = 0;
+    }
+    bool got = false;
+    const bool selected = frames.wanted(index_);
+    if (!selected || !in_shard(selected_)) {
+      got = reader_->skip();
+      selected_ += got && selected;
+    } else {
+      try {
+        got = reader_->next(frame);
+      } catch (const std::bad_alloc&) {
+        throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": out of memory reading it");
+      }
+      if (got) {
+        part_.add(reader_->identity(), file_index_);
+        std::string boxed;
+        try {
+          boxed = options_.boxes.apply(frame);
+        } catch (const Error& e) {
+          throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": " + e.what());
+        }
+        if (!boxed.empty() && !said_box_ && options_.tell) options_.tell(false, "box: " + boxed);
+        said_box_ = said_box_ || !boxed.empty();
+        ++index_, ++file_index_, ++used_, ++selected_;
+        tell_notes();
+        return true;
+      }
+    }
+    if (got) {
+      ++index_, ++file_index_;
+      continue;
+    }
+    if (file_index_ == 0) throw Error(reader_->name() + ": no frames");
+    reader_.reset();
+    ++path_;
+  }
+  if (used_ == 0) {
+    const std::string what =
+        paths_.size() == 1 ? paths_[0] == "-" ? std::string("stdin") : paths_[0] : std::string("the inputs");
+    const Shard& shard = options_.shard;
+    if (!shard.whole()) {
+      throw Error(what + ": shard " + std::to_string(shard.k) + "/" + std::to_string(shard.n) +
+                  " holds no frames (the selection has " + std::to_string(selected_) + ")");
+    }
+    throw Error(what + ": no frames" + (frames.narrows() ? " selected" : ""));
+  }
+  return false;
+}
+
+std::string FrameSource::where() const {
+  return (reader_ ? reader_->name() : std::string("the input")) + ": frame " + std::to_string(file_index_ - 1);
+}
+
+}  // namespace kin::formats

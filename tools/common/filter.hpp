@@ -1,0 +1,23 @@
+#pragma once
+#include <functional>
+
+#include "common/frame_loop.hpp"
+#include "common/input_options.hpp"
+
+namespace kin::tools {
+
+// A filter tool: read frames, let fn add columns, write them on (extended XYZ to stdout by
+// default, or -o FILE in the format its extension says), in input order.
+// When the first frame has fewer than a few hundred thousand grains, frames go several at a
+// time, fn and the layout of the text of each on one thread: inside one small frame, threads
+// spend much of their time waiting on each other. So fn runs on several frames at once: what
+// it keeps from frame to frame must be per thread (filter_thread() indexes it), atomic or
+// behind a lock, and what it says once must be said once under that. When the first frame is
+// bigger, frames go one at a time, with every thread inside fn and the writer. The output is
+// the same either way.
+PartRecord filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
+                         const std::function<void(Frame&)>& fn);
+int filter_threads();  // the most threads that run fn at once
+int filter_thread();   // which of them runs this call, from 0
+
+}  // namespace kin::tools
