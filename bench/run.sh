@@ -196,5 +196,27 @@ parts=100
 } > "$mg"
 column -t -s $'\t' "$mg"
 
+# One read for several statistics (issue 23): kin-stats computing a PDF, REV curves, C along y
+# and the pair-velocity PDF of the 10^4-grain 2D file in one pass, against the separate tools
+# (kin-pdf, kin-rev, kin-corr, kin-pairs | kin-pdf) run one after the other on it.
+st=$results/stats.tsv
+f2=$data/flow2d_10000x20.xyz
+separate() {
+  "$build/tools/kin-pdf" -q -c vy --bins 80 "$f2" > /dev/null
+  "$build/tools/kin-rev" -q -c vy "$f2" > /dev/null
+  "$build/tools/kin-corr" -q -c vy "$f2" > /dev/null
+  "$build/tools/kin-pairs" -q --gdot 0.01 "$f2" | "$build/tools/kin-pdf" -q -c dvy --bins 80 > /dev/null
+}
+{
+  echo "# tool=bench/run.sh stats n=10000 frames=20 (2D)"
+  printf "what\tseconds\tratio_to_kin_stats\n"
+  ts=$(best_of_3 "$build/tools/kin-stats" -q "$f2" --pdf "/dev/null -c vy --bins 80" --rev "/dev/null -c vy" \
+    --corr "/dev/null -c vy" --pairs-pdf "/dev/null -c dvy --bins 80 --gdot 0.01")
+  tt=$(best_of_3 separate)
+  printf "kin-stats (pdf, rev, corr, pairs-pdf)\t%s\t1\n" "$ts"
+  printf "separate tools\t%s\t%s\n" "$tt" "$(awk -v a="$tt" -v b="$ts" 'BEGIN { printf "%.2f", a / b }')"
+} > "$st"
+column -t -s $'\t' "$st"
+
 # The reference DEM against LAMMPS, and its rheology.
 "$here/dem/run.sh" "$build"

@@ -26,8 +26,10 @@ widths=${REV_WIDTHS:-2:40:1}
 grid_cells=${GRID_CELLS:-64,64}
 corr_max=${CORR_MAX:-20}
 mkdir -p "$out"
-"${tools}kin-pdf" -q "${shard[@]}" -c dvy,eps_s,w,eps_v --bins 80 --range "$range" "${units[@]}" "$flow" > "$out/pdf.tsv"
-"${tools}kin-rev" -q "${shard[@]}" -c eps_s,w,eps_v,dvy --widths "$widths" --threshold 0.95,0.9 "$flow" > "$out/rev.tsv"
-"${tools}kin-corr" -q "${shard[@]}" -c dvy --max "$corr_max" "$flow" > "$out/corr.tsv"
-"${tools}kin-corr" -q "${shard[@]}" -c dvy --map --grid-cells "$grid_cells" "$flow" > "$out/corrmap.tsv"
-"${tools}kin-zones" -q "${shard[@]}" -c eps_s,w,eps_v --report "$out/zones.tsv" --report-only "$flow"
+# One read of the flow for every statistic (kin-stats), each to its own table.
+"${tools}kin-stats" -q "${shard[@]}" "$flow" \
+  --pdf "$out/pdf.tsv -c dvy,eps_s,w,eps_v --bins 80 --range $range ${units[*]}" \
+  --rev "$out/rev.tsv -c eps_s,w,eps_v,dvy --widths $widths --threshold 0.95,0.9" \
+  --corr "$out/corr.tsv -c dvy --max $corr_max" \
+  --corr "$out/corrmap.tsv -c dvy --map --grid-cells $grid_cells" \
+  --zones "$out/zones.tsv -c eps_s,w,eps_v"

@@ -60,7 +60,7 @@ LAST    := $(shell awk "BEGIN { print int($(STRAIN) / $(EVERY) + 0.5) - 1 }")
 
 runs     = $(foreach i,$(INERTIA),$(OUT)/I$(i)/$(RUN))
 flows    = $(runs:$(RUN)=flow.xyz)
-analyses = $(foreach f,pdf.tsv pairs.tsv rev.tsv $(rev_variants) corr.tsv zones.tsv rheology.tsv blocks/done,$(flows:flow.xyz=$(f)))
+analyses = $(foreach f,$(statistics) fields.done rheology.tsv,$(flows:flow.xyz=$(f)))
 rev_variants = rev_ddof1.tsv rev_partial.tsv rev_tiled.tsv
 figures  = $(foreach n,1 2 4 5 6 7 8 9,$(OUT)/fig$(n).png)
 
@@ -92,52 +92,45 @@ $(OUT)/I%/run.dump: lammps/shear.lmp lammps/contact.lmp lammps/segment.lmp profi
 $(OUT)/I%/flow.xyz: $(OUT)/I%/$(RUN) $(TOOLS)/kin-nonaffine $(TOOLS)/kin-gradient
 	$(TOOLS)/kin-nonaffine -q $(SHEAR) $< | $(TOOLS)/kin-gradient -q -o $@
 
-# PDFs and moments of v_y (fluctuation) and of the rates, in inertial units (Figs. 2, 4, 5).
+# Every statistic of a flow in one read (kin-stats, each to its own table, as the separate tools
+# write them): PDFs and moments of v_y (fluctuation) and of the rates in inertial units (Figs. 2,
+# 4, 5); the PDF of the relative velocities of neighbours closer than 2d (Fig. 2: kin-pairs |
+# kin-pdf in one, the pairs found in the flow's frames); REV curves and W0 at 95% and 90% (Figs.
+# 7, 8: exact cells of side W, the strip dropped, the cells' sigma with ddof 0) and, for eps_s,
+# the other readings of the paper's text side by side in results.md (ddof 1, the strip kept as
+# partial cells, the box tiled with round(L/W) cells); C(Delta) of v_y along y and its length
+# (Fig. 9); the hot and cold zones' report of the three rates (Fig. 6); and the same analyses on
+# each block of frames (one bin: the moments are what the errors need), from which summarize.sh
+# takes the errors with kin-blocks.
 PDF_OPTIONS = -c dvy,eps_s,w,eps_v --units inertial $(UNITS)
-$(OUT)/I%/pdf.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-pdf
-	$(TOOLS)/kin-pdf -q $(PDF_OPTIONS) --fits --bins 80 $< > $@
-
-# Pair relative velocities of neighbours closer than 2d (Fig. 2).
 PAIR_PDF_OPTIONS = -c dvy --units inertial --density 1 --pressure 1
-$(OUT)/I%/pairs.tsv: $(OUT)/I%/$(RUN) $(TOOLS)/kin-pairs $(TOOLS)/kin-pdf
-	$(TOOLS)/kin-pairs -q $(SHEAR) $< | $(TOOLS)/kin-pdf -q $(PAIR_PDF_OPTIONS) --fits --bins 80 > $@
-
-# REV curves and W0 at 95% and 90% (Figs. 7, 8): exact cells of side W, the strip dropped, the
-# cells' sigma with ddof 0; and, for eps_s, the other readings of the paper's text side by side
-# in results.md (ddof 1, the strip kept as partial cells, the box tiled with round(L/W) cells).
 REV_OPTIONS = --widths $(WIDTHS) --threshold 0.95,0.9
-$(OUT)/I%/rev.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-rev
-	$(TOOLS)/kin-rev -q -c eps_s,w,eps_v,dvy $(REV_OPTIONS) $< > $@
-$(OUT)/I%/rev_ddof1.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-rev
-	$(TOOLS)/kin-rev -q -c eps_s $(REV_OPTIONS) --ddof 1 $< > $@
-$(OUT)/I%/rev_partial.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-rev
-	$(TOOLS)/kin-rev -q -c eps_s $(REV_OPTIONS) --partial $< > $@
-$(OUT)/I%/rev_tiled.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-rev
-	$(TOOLS)/kin-rev -q -c eps_s $(REV_OPTIONS) --cells tiled $< > $@
+statistics = pdf.tsv pairs.tsv rev.tsv $(rev_variants) corr.tsv zones.tsv blocks/done
+$(foreach f,$(statistics),$(OUT)/I%/$(f)): $(OUT)/I%/flow.xyz $(TOOLS)/kin-stats
+	@mkdir -p $(@D)/blocks
+	$(TOOLS)/kin-stats -q $< --blocks $(BLOCKS) \
+	  --pdf "$(@D)/pdf.tsv $(PDF_OPTIONS) --fits --bins 80" \
+	  --pairs-pdf "$(@D)/pairs.tsv $(PAIR_PDF_OPTIONS) --fits --bins 80" \
+	  --rev "$(@D)/rev.tsv -c eps_s,w,eps_v,dvy $(REV_OPTIONS)" \
+	  --rev "$(@D)/rev_ddof1.tsv -c eps_s $(REV_OPTIONS) --ddof 1" \
+	  --rev "$(@D)/rev_partial.tsv -c eps_s $(REV_OPTIONS) --partial" \
+	  --rev "$(@D)/rev_tiled.tsv -c eps_s $(REV_OPTIONS) --cells tiled" \
+	  --corr "$(@D)/corr.tsv -c dvy --max $(CORR_MAX)" \
+	  --zones "$(@D)/zones.tsv -c eps_s,w,eps_v" \
+	  --pdf "$(@D)/blocks/pdf.{block}.tsv $(PDF_OPTIONS) --bins 1" \
+	  --pairs-pdf "$(@D)/blocks/pairs.{block}.tsv $(PAIR_PDF_OPTIONS) --bins 1" \
+	  --rev "$(@D)/blocks/rev.{block}.tsv -c eps_s,w,eps_v,dvy $(REV_OPTIONS)" \
+	  --corr "$(@D)/blocks/corr.{block}.tsv -c dvy --max $(CORR_MAX)"
+	touch $(@D)/blocks/done
 
-# C(Delta) of v_y along y and its length (Fig. 9).
-$(OUT)/I%/corr.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-corr
-	$(TOOLS)/kin-corr -q -c dvy --max $(CORR_MAX) $< > $@
-
-# The same analyses on each block of frames (one bin: the moments are what the errors need);
-# summarize.sh takes the errors from them with kin-blocks.
-$(OUT)/I%/blocks/done: $(OUT)/I%/flow.xyz $(OUT)/I%/$(RUN) $(TOOLS)/kin-pdf $(TOOLS)/kin-pairs $(TOOLS)/kin-rev $(TOOLS)/kin-corr
-	@mkdir -p $(@D)
-	for k in $(blocks); do \
-	  part="--shard $$k/$(BLOCKS) --shard-by block"; \
-	  $(TOOLS)/kin-pdf -q $$part $(PDF_OPTIONS) --bins 1 $< > $(@D)/pdf.$$k.tsv && \
-	  $(TOOLS)/kin-pairs -q $$part $(SHEAR) $(@D)/../$(RUN) | $(TOOLS)/kin-pdf -q $(PAIR_PDF_OPTIONS) --bins 1 > $(@D)/pairs.$$k.tsv && \
-	  $(TOOLS)/kin-rev -q $$part -c eps_s,w,eps_v,dvy $(REV_OPTIONS) $< > $(@D)/rev.$$k.tsv && \
-	  $(TOOLS)/kin-corr -q $$part -c dvy --max $(CORR_MAX) $< > $(@D)/corr.$$k.tsv || exit 1; \
-	done
-	touch $@
-
-# Hot and cold zones of the three rates, the last frame's fields on a grid (Fig. 6).
-$(OUT)/I%/zones.tsv: $(OUT)/I%/flow.xyz $(TOOLS)/kin-zones $(TOOLS)/kin-grid
-	$(TOOLS)/kin-zones -q -c eps_s,w,eps_v --report $@ -o $(@D)/zoned.xyz $<
+# The last frame's fields on a grid and its zones (Fig. 6): the zones are each frame's own (its
+# mean and standard deviation), so the last frame alone gives them.
+$(OUT)/I%/fields.done: $(OUT)/I%/flow.xyz $(TOOLS)/kin-zones $(TOOLS)/kin-grid $(TOOLS)/kin-convert
+	$(TOOLS)/kin-zones -q -c eps_s,w,eps_v --frames $(LAST): -o $(@D)/zoned.xyz $<
 	for c in eps_s w eps_v eps_s_zone; do \
-	  $(TOOLS)/kin-grid -q -c $$c --cell 1 --frames $(LAST): $(@D)/zoned.xyz > $(@D)/grid_$$c.tsv; done
+	  $(TOOLS)/kin-grid -q -c $$c --cell 1 $(@D)/zoned.xyz > $(@D)/grid_$$c.tsv; done
 	$(TOOLS)/kin-convert -q --frames $(LAST): --columns id,x,y,dvx,dvy --to extxyz $< $(@D)/arrows.xyz
+	touch $@
 
 # Macroscopic friction and solid fraction of the run: the frames' metadata as a table (LAMMPS:
 # its fix ave/time file), then their means with errors from BLOCKS blocks and their

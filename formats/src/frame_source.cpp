@@ -29,16 +29,26 @@ bool FrameSource::in_shard(std::int64_t s) {
   if (!shard.blocks) return s % shard.n == shard.k - 1;
   if (block_end_ < 0) {
     // A first pass: how many frames the selection holds, then this part's run of them.
-    std::int64_t total = 0, index_all = 0;
-    for (const auto& path : paths_) {
-      if (path == "-") throw Error("--shard-by block counts the frames first: give files, not stdin");
-      auto r = open_reader(path);
-      while (!options_.frames.past_end(index_all) && r->skip()) total += options_.frames.wanted(index_all++);
-    }
+    const std::int64_t total = count_selected();
     block_first_ = total * (shard.k - 1) / shard.n;
     block_end_ = total * shard.k / shard.n;
   }
   return s >= block_first_ && s < block_end_;
+}
+
+std::int64_t FrameSource::count_selected() const {
+  std::int64_t total = 0, index_all = 0;
+  for (const auto& path : paths_) {
+    if (path == "-") throw Error("blocks of frames are counted first: give files, not stdin");
+    auto r = open_reader(path);
+    while (!options_.frames.past_end(index_all) && r->skip()) total += options_.frames.wanted(index_all++);
+  }
+  return total;
+}
+
+const std::string& FrameSource::identity() const {
+  static const std::string none;
+  return reader_ ? reader_->identity() : none;
 }
 
 // What the user should know of how the input was read, once each.

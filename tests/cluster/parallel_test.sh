@@ -29,7 +29,7 @@ expect_stderr "parallel.sh: ./same is the OUT of two flows"
 [ ! -e same ] && pass || fail "a refused run made its OUT"
 # 12 parts of 11 frames: the 12th holds none, and says so.
 expect_status 1 "$here/../../examples/cluster/parallel.sh" 12 flow.xyz over
-grep -q "kin-pdf: error: flow.xyz: shard 12/12 holds no frames (the selection has 11)" "$work/err" && pass ||
+grep -q "kin-stats: error: flow.xyz: shard 12/12 holds no frames (the selection has 11)" "$work/err" && pass ||
   fail "no reason for the failed part: $(cat "$work/err")"
 [ ! -e over/pdf.tsv ] && pass || fail "merged after a failed part"
 finish

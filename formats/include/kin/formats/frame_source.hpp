@@ -76,6 +76,13 @@ class FrameSource {
   std::string where() const;
   // The frames returned so far: a statistic's part.
   const PartRecord& part() const { return part_; }
+  // The last frame's input identity and index in that input (for part records of one's own:
+  // blocks of the frames).
+  const std::string& identity() const;
+  std::int64_t file_index() const { return file_index_ - 1; }
+  // How many frames the selection holds over all the inputs: a first pass of skips (frames
+  // passed over unparsed). Not for stdin. The same for every shard.
+  std::int64_t count_selected() const;
   // The inputs in the order they are read (a numbered series in the order of its numbers,
   // box files left out).
   const std::vector<std::string>& paths() const { return paths_; }
