@@ -138,7 +138,7 @@ $(OUT)/I%/fields.done: $(OUT)/I%/flow.xyz $(TOOLS)/kin-zones $(TOOLS)/kin-grid $
 RHEOLOGY = friction_coefficient,solid_fraction,coordination,sigma_yy
 $(OUT)/I%/frames.tsv: $(OUT)/I%/$(RUN) $(TOOLS)/kin-meta lammps/rheology.sh
 ifeq ($(SIM),lammps)
-	lammps/rheology.sh $(@D)/run.rheology > $@
+	TOOLS=$(TOOLS) lammps/rheology.sh $(@D)/run.rheology > $@
 else
 	$(TOOLS)/kin-meta -q -k $(RHEOLOGY) $< > $@
 endif
@@ -153,7 +153,7 @@ $(OUT)/results.md: $(OUT)/summary.tsv results.sh $(TOOLS)/kin-fit
 
 # The figures draw the laws kin-fit fitted (results.tsv) through the points and their errors.
 $(OUT)/fig%.png: fig%.gp $(OUT)/summary.tsv $(OUT)/results.md common.gp
-	gnuplot -e "out='$@'; dir='$(OUT)'; inertia='$(INERTIA)'" $<
+	gnuplot -e "out='$@'; dir='$(OUT)'; inertia='$(INERTIA)'; tools='$(TOOLS)'" $<
 
 # Do LAMMPS's flows (SIM=lammps) agree with kin-shear's? mu, phi, sigma(v_y) and sigma(eps_s)
 # at the inertial numbers AGREE, with block-average errors (agreement.sh); exit 1 if not. Both

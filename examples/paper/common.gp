@@ -10,6 +10,6 @@ lowest = run(1)
 highest = run(n_runs)
 label(k) = sprintf("I = %s", word(inertia, k))
 # The laws as kin-fit fitted them (results.tsv, a row per quantity), and summary.tsv's columns
-# by name (for the error bars).
-law(q, field) = real(system(sprintf("grep -v '^#' %s/results.tsv | awk -F'\\t' -v q=%s -v f=%s 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next } $2 == q { print $c[f] }'", dir, q, field)))
-col(name) = int(system(sprintf("awk -F'\\t' '!/^#/ { for (k = 1; k <= NF; k++) if ($k == \"%s\") print k; exit }' %s/summary.tsv", name, dir)))
+# by name (for the error bars), read by kin-table (tools: the tools' folder).
+law(q, field) = real(system(sprintf("%s/kin-table -q %s/results.tsv -c %s -w quantity=%s --first", tools, dir, field, q)))
+col(name) = int(system(sprintf("%s/kin-table -q %s/summary.tsv --index %s", tools, dir, name)))

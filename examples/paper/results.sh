@@ -5,18 +5,21 @@
 set -euo pipefail
 out=$1 profile=$2
 summary=$out/summary.tsv
+source "$(dirname "$0")/tables.sh"
 fit() {  # fit Y [ERROR]: prints "a a_err n n_err r2 points chi2 scale" (chi2, scale "-" unweighted);
   # kin-fit's failure (fewer than three inertial numbers, a value or an error <= 0) stops the
   # script with its reason.
-  local table
-  table=$("$TOOLS/kin-fit" -q -x I -y "$1" ${2:+-e "$2"} "$summary")
-  grep -v '^#' <<< "$table" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-    { print $c["prefactor"], $c["prefactor_error"], $c["exponent"], $c["exponent_error"], $c["r_squared"], $c["points"],
-        ("chi_squared" in c) ? $c["chi_squared"] : "-", ("error_scale" in c) ? $c["error_scale"] : "-" }'
+  local table fitted
+  table=$("$TOOLS/kin-fit" -q -x I -y "$1" ${2:+-e "$2"} "$summary") || return 1
+  # (A weighted fit has chi^2 and its error scale; an unweighted one has not.)
+  fitted=$(kin_table - -c prefactor,prefactor_error,exponent,exponent_error,r_squared,points${2:+,chi_squared,error_scale} \
+    <<< "$table") || return 1
+  [ -n "${2-}" ] || fitted+=$'\t-\t-'
+  echo "$fitted" | tr '\t' ' '
 }
-col() { grep -v '^#' "$summary" | awk -F'\t' -v c="$1" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == c) n = k; next } { print $n }'; }
-lowest() { grep -v '^#' "$summary" | awk -F'\t' -v c="$1" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == c) n = k; next } NR == 2 { print $1, $n }'; }
-within() {  # value error paper: "yes" if |value - paper| <= 2 error
+col() { kin_table "$summary" -c "$1"; }
+lowest() { kin_table "$summary" -c I,"$1" --first | tr '\t' ' '; }
+within() {  # value error paper: "yes" if |value - paper| <= 2 error (arithmetic on three numbers)
   awk -v v="$1" -v e="$2" -v p="$3" 'BEGIN { d = v - p; if (d < 0) d = -d; print (d <= 2 * e) ? "yes" : "no" }'
 }
 {
@@ -59,7 +62,8 @@ echo "paper gives without error)."
 echo
 echo "| law | quantity | a | n | R^2 | chi^2 | scale | paper a | paper n | a agrees | n agrees |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|"
-grep -v '^#' "$out/results.tsv" | tail -n +2 | while IFS=$'\t' read -r law q a ae n ne r2 pts chi2 scale pa pn; do
+kin_table "$out/results.tsv" -c law,quantity,prefactor,prefactor_error,exponent,exponent_error,r_squared,points,chi_squared,error_scale,paper_prefactor,paper_exponent |
+  while IFS=$'\t' read -r law q a ae n ne r2 pts chi2 scale pa pn; do
   ya=$( [ "$pa" = - ] && echo - || within "$a" "$ae" "$pa")
   yn=$( [ "$pn" = - ] && echo - || within "$n" "$ne" "$pn")
   if [ "$a" = nan ]; then
@@ -71,7 +75,7 @@ done
 echo
 echo "## Errors"
 echo
-read -r blocks block_frames <<< "$(grep -v '^#' "$summary" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next } NR == 2 { print $c["blocks"], $c["block_frames"] }')"
+read -r blocks block_frames <<< "$(kin_table "$summary" -c blocks,block_frames --first)"
 echo "Each run's quantities are measured again on $blocks blocks of $block_frames consecutive frames (\`--shard K/$blocks"
 echo "--shard-by block\`), and a quantity's standard error is the standard deviation of its $blocks block values"
 echo "over sqrt($blocks) (\`kin-blocks\`). That holds when the blocks are longer than the time over which the"
@@ -83,9 +87,10 @@ echo "frames 13.6 (examples/paper/measured)."
 echo
 echo "| I | mu | phi | tau(mu) / frames | tau(phi) / frames | block / frames |"
 echo "|---|---|---|---|---|---|"
-grep -v '^#' "$summary" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-  { printf "| %s | %.4f +- %.2g | %.4f +- %.2g | %.2g | %.2g | %s |\n", $1, $c["mu"], $c["mu_error"], $c["phi"], $c["phi_error"],
-      $c["tau_mu_frames"], $c["tau_phi_frames"], $c["block_frames"] }'
+kin_table "$summary" -c I,mu,mu_error,phi,phi_error,tau_mu_frames,tau_phi_frames,block_frames |
+  while IFS=$'\t' read -r i mu mu_e phi phi_e tau_mu tau_phi block; do
+    printf "| %s | %.4f +- %.2g | %.4f +- %.2g | %.2g | %.2g | %s |\n" "$i" "$mu" "$mu_e" "$phi" "$phi_e" "$tau_mu" "$tau_phi" "$block"
+  done
 echo
 echo "## The REV size under each reading of the text"
 echo
@@ -101,16 +106,23 @@ echo "the curve's end then rests on few cells (a box of the paper's 100 d has 4 
 echo
 echo "| I | exact, strip dropped, ddof 0 (default) | ddof 1 | strip kept as partial cells | tiled round(L/W) | cells at W_max, exact | tiled |"
 echo "|---|---|---|---|---|---|---|"
-grep -v '^#' "$summary" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-  { printf "| %s | %.2f +- %.2g | %.2f | %.2f | %.2f | %g | %g |\n", $1, $c["W0_eps_s"], $c["W0_eps_s_error"], $c["W0_eps_s_ddof1"],
-      $c["W0_eps_s_partial"], $c["W0_eps_s_tiled"], $c["cells_at_W_max"], $c["cells_at_W_max_tiled"] }'
+kin_table "$summary" -c I,W0_eps_s,W0_eps_s_error,W0_eps_s_ddof1,W0_eps_s_partial,W0_eps_s_tiled,cells_at_W_max,cells_at_W_max_tiled |
+  while IFS=$'\t' read -r i w0 w0_e ddof1 partial tiled cells cells_tiled; do
+    printf "| %s | %.2f +- %.2g | %.2f | %.2f | %.2f | %g | %g |\n" "$i" "$w0" "$w0_e" "$ddof1" "$partial" "$tiled" "$cells" "$cells_tiled"
+  done
 echo
-grep -v '^#' "$out/results.tsv" | awk -F'\t' '$2 ~ /^W0_eps_s(_ddof1|_partial|_tiled)?$/ {
-  printf "- %s: W0 = %.3g I^(%.3g +- %.2g)\n", $2, $3, $5, $6 }'
+for q in W0_eps_s W0_eps_s_ddof1 W0_eps_s_partial W0_eps_s_tiled; do
+  read -r a n ne <<< "$(kin_table "$out/results.tsv" -c prefactor,exponent,exponent_error -w quantity=$q --first)"
+  printf -- "- %s: W0 = %.3g I^(%.3g +- %.2g)\n" "$q" "$a" "$n" "$ne"
+done
 echo
 echo "## Where the reproduction and the paper differ"
 echo
-law() { grep -v '^#' "$out/results.tsv" | awk -F'\t' -v q="$1" '$2 == q { printf "%.3g +- %.2g", $5, $6 }'; }
+law() {
+  local n ne
+  read -r n ne <<< "$(kin_table "$out/results.tsv" -c exponent,exponent_error -w quantity="$1" --first)"
+  printf "%.3g +- %.2g" "$n" "$ne"
+}
 echo "- Eq. 6's prefactor: the paper gives beta = 1.48 in its text and 0.23 in the caption of its Fig. 5 (m ="
 echo "  0.70 in both); the table above compares with the text's."
 echo "- Eq. 3: the paper fits one law to the grain and the pair velocities; here the grain exponent is"
@@ -127,9 +139,10 @@ echo "- The REV size: W0(eps_s) ~ I^$(law W0_eps_s) against the paper's -0.25 (t
 echo
 echo "| I | <eps_s>/gdot | <w>/gdot | <eps_v>/gdot | mu | phi | z | W0(eps_s) | ell |"
 echo "|---|---|---|---|---|---|---|---|---|"
-grep -v '^#' "$summary" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-  { printf "| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f +- %.2g |\n", $1, $c["mean_eps_s_over_gdot"],
-      $c["mean_w_over_gdot"], $c["mean_eps_v_over_gdot"], $c["mu"], $c["phi"], $c["coordination"], $c["W0_eps_s"], $c["ell"], $c["ell_error"] }'
+kin_table "$summary" -c I,mean_eps_s_over_gdot,mean_w_over_gdot,mean_eps_v_over_gdot,mu,phi,coordination,W0_eps_s,ell,ell_error |
+  while IFS=$'\t' read -r i eps w eps_v mu phi z w0 ell ell_e; do
+    printf "| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f +- %.2g |\n" "$i" "$eps" "$w" "$eps_v" "$mu" "$phi" "$z" "$w0" "$ell" "$ell_e"
+  done
 echo
 echo "The paper: <eps_s> = <w> = gdot/2 and <eps_v> = 0. No reference values of mu(I) and phi(I) are quoted"
 echo "here: the only ones this file gave were from memory, and were not checked."

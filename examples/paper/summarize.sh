@@ -10,10 +10,13 @@ source "$(dirname "$0")/tables.sh"
 error() { block_error "$d" "$1" "$2"; }  # error FAMILY KEY: of the run in $d
 # per_frame_cells_at_largest TABLE: eps_s's cells per frame at the largest width of a kin-rev table.
 per_frame_cells_at_largest() {
-  grep -v '^#' "$1" | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-    $c["column"] == "eps_s" && $c["W"] + 0 >= w { w = $c["W"] + 0; n = $c["cells"] / $c["frames"] }
-    END { if (w == 0) exit 1; printf "%.17g", n }' || { echo "summarize.sh: $1: no eps_s rows" >&2; exit 1; }
+  local row cells frames
+  row=$(kin_table "$1" -c cells,frames -w column=eps_s --max W) || return 1
+  read -r cells frames <<< "$row"
+  ratio_of "$cells" "$frames"
 }
+# ratio_of A B: A / B in full precision (arithmetic on two numbers, no table read).
+ratio_of() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.17g", a / b }'; }
 echo "# tool=summarize.sh"
 echo "# runs=$*"
 names=(I sigma_vy sigma_pair_vy kurtosis_vy kurtosis_pair_vy sigma_eps_s sigma_w sigma_eps_v
@@ -30,7 +33,7 @@ for I in "$@"; do
   d=$out/I$I
   p=$d/pdf.tsv r=$d/rev.tsv h=$d/rheology.tsv
   # Rates are in 1/t_i and t_i = 1 in kin-shear's units, so gdot = I.
-  ratio() { awk -v a="$1" -v b="$I" 'BEGIN { printf "%.17g", a / b }'; }
+  ratio() { ratio_of "$1" "$I"; }
   row=("$I")
   row+=("$(meta "$p" dvy.std)")
   row+=("$(meta "$d/pairs.tsv" dvy.std)")

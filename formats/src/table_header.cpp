@@ -42,12 +42,20 @@ TableHeader read_table_header(LineReader& in) {
   std::string_view line;
   std::optional<std::string> types;
   std::int64_t types_line = 0;
-  while (in.next(line)) {
+  // The words of the last '#' line that is no "key=value": LAMMPS's fix ave/time names its
+  // columns so ("# TimeStep v_mu v_phi"), and its first row of numbers follows.
+  std::vector<std::string> comment_words;
+  while (in.peek(line)) {
+    if (trim(line).empty() || line.front() == '#') in.next(line);
     if (trim(line).empty()) continue;
     if (line.front() == '#') {
       // "# key=value" lines; other comments are not metadata.
       const auto body = trim(line.substr(1));
       const auto eq = body.find('=');
+      if (eq == std::string_view::npos) {
+        comment_words.clear();
+        for (const auto word : split_fields(body)) comment_words.emplace_back(word);
+      }
       if (eq == std::string_view::npos || eq == 0) continue;
       const auto key = body.substr(0, eq);
       if (key.find_first_of(" \t") != std::string_view::npos) continue;
@@ -59,6 +67,16 @@ TableHeader read_table_header(LineReader& in) {
       }
       continue;
     }
+    const auto fields = split_fields(line);
+    const bool numbers = std::all_of(fields.begin(), fields.end(), [](std::string_view f) { return parse_double(f); });
+    const bool named = std::none_of(comment_words.begin(), comment_words.end(),
+                                    [](const std::string& w) { return parse_double(w).has_value(); });
+    if (numbers && named && !types && fields.size() == comment_words.size()) {
+      h.tabs = line.find('\t') != std::string_view::npos;
+      h.names = comment_words;  // and the line, not read, is the first row
+      return h;
+    }
+    in.next(line);
     h.tabs = line.find('\t') != std::string_view::npos;
     for (const auto name : split_row(line, h.tabs)) {
       const auto n = trim(name);

@@ -125,5 +125,20 @@ TEST(Table, TheWriterChecksEachCellAgainstItsColumn) {
   EXPECT_THROW(v.end_row(), Error);  // a row short of a cell
 }
 
+// LAMMPS's fix ave/time file: its columns named by the comment line before the first row.
+TEST(Table, ALammpsFixAveTimeFileReadsWithTheNamesOfItsCommentLine) {
+  const Table t = formats::read_table_from_memory(
+      "# Time-averaged data for fix rheology\n# TimeStep v_mu v_phi\n 1000 0.35 0.80\n 2000 0.375 0.8125\n", "r");
+  ASSERT_EQ(t.names(), (std::vector<std::string>{"TimeStep", "v_mu", "v_phi"}));
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.integer("TimeStep")[1], 2000);
+  EXPECT_EQ(t.real("v_mu")[0], 0.35);
+  EXPECT_EQ(t.real("v_phi")[1], 0.8125);
+  // A kin table's own line of names is still its names, the comment before it a comment.
+  const Table k = formats::read_table_from_memory("# a b\n# n=1\nx\ty\n1\t2\n", "k");
+  EXPECT_EQ(k.names(), (std::vector<std::string>{"x", "y"}));
+  EXPECT_EQ(k.rows(), 1u);
+}
+
 }  // namespace
 }  // namespace kin

@@ -33,33 +33,45 @@ for f in $dir/fig*.png; do
 done
 # Physical ranges: standard deviations positive, kurtosis in [1.5, 30], W0 within the widths,
 # mu in (0, 1.5), phi in (0.3, 0.9), <eps_s>/gdot and <w>/gdot near 1/2, every number finite.
-grep -v '^#' $dir/summary.tsv | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-  function need(name, lo, hi,   v) { v = $c[name]; if (!(v == v + 0) || v < lo || v > hi) { printf "FAIL: %s = %s at I = %s, outside [%g, %g]\n", name, v, $1, lo, hi; bad = 1 } }
-  { need("sigma_vy", 1e-4, 10); need("sigma_pair_vy", 1e-4, 10); need("kurtosis_vy", 1.5, 30); need("kurtosis_pair_vy", 1.5, 30)
-    need("sigma_eps_s", 1e-4, 100); need("sigma_w", 1e-4, 100); need("sigma_eps_v", 1e-4, 100)
-    need("mean_eps_s_over_gdot", 0.3, 0.7); need("mean_w_over_gdot", 0.3, 0.7); need("mean_eps_v_over_gdot", -0.5, 0.5)
-    need("W0_eps_s", 2, 8); need("W0_w", 2, 8); need("W0_vy", 2, 8); need("ell", 0, 20)
-    need("mu", 0.05, 1.5); need("phi", 0.3, 0.9); need("coordination", 0, 6)
-    need("W0_eps_s_ddof1", 2, 8); need("W0_eps_s_partial", 2, 8); need("W0_eps_s_tiled", 2, 8)
-    # Every error from the blocks is positive (the fits weigh by it) and below its value.
-    for (k in c) if (k ~ /_error$/) { v = substr(k, 1, length(k) - 6); need(k, 1e-12, $c[v]) } }
-  END { exit bad }' || fail=1
+# (The tables are read by kin-table; awk only compares numbers.)
+in_range() { awk -v v="$1" -v lo="$2" -v hi="$3" 'BEGIN { exit !(v == v + 0 && v >= lo && v <= hi) }'; }
+need() {  # need COLUMN LO HI: the column's value at every I is in [LO, HI]
+  local rows i v
+  rows=$("$tools/kin-table" -q $dir/summary.tsv -c I,"$1") || { echo "FAIL: summary.tsv has no $1"; fail=1; return; }
+  while IFS=$'\t' read -r i v; do
+    in_range "$v" "$2" "$3" || { printf "FAIL: %s = %s at I = %s, outside [%g, %g]\n" "$1" "$v" "$i" "$2" "$3"; fail=1; }
+  done <<< "$rows"
+}
+need sigma_vy 1e-4 10; need sigma_pair_vy 1e-4 10; need kurtosis_vy 1.5 30; need kurtosis_pair_vy 1.5 30
+need sigma_eps_s 1e-4 100; need sigma_w 1e-4 100; need sigma_eps_v 1e-4 100
+need mean_eps_s_over_gdot 0.3 0.7; need mean_w_over_gdot 0.3 0.7; need mean_eps_v_over_gdot -0.5 0.5
+need W0_eps_s 2 8; need W0_w 2 8; need W0_vy 2 8; need ell 0 20
+need mu 0.05 1.5; need phi 0.3 0.9; need coordination 0 6
+need W0_eps_s_ddof1 2 8; need W0_eps_s_partial 2 8; need W0_eps_s_tiled 2 8
+# Every error from the blocks is positive (the fits weigh by it) and below its value.
+for name in $("$tools/kin-table" -q $dir/summary.tsv --names); do
+  [[ $name == *_error ]] || continue
+  while IFS=$'\t' read -r i e v; do
+    in_range "$e" 1e-12 "$v" || { echo "FAIL: $name = $e at I = $i, outside [1e-12, $v]"; fail=1; }
+  done <<< "$("$tools/kin-table" -q $dir/summary.tsv -c I,"$name","${name%_error}")"
+done
 # Every law in results.tsv comes from kin-fit over the three inertial numbers: a finite
-# prefactor and exponent with finite errors, and 3 points.
-grep -v '^#' $dir/results.tsv | awk -F'\t' 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-  { for (k = 3; k <= 6; ++k) if (!($k == $k + 0) || $k == "nan" || $k == "inf") { print "FAIL: results.tsv: " $0; bad = 1 }
-    if ($c["points"] != 3) { print "FAIL: results.tsv: " $c["quantity"] " fitted on " $c["points"] " points"; bad = 1 }
-    # The laws with block errors are weighted fits: chi^2 and the scale factor come with them.
-    if ($c["quantity"] !~ /_(ddof1|partial|tiled)$/ && !($c["chi_squared"] >= 0 && $c["error_scale"] >= 1)) {
-      print "FAIL: results.tsv: " $c["quantity"] " is not a weighted fit"; bad = 1 } }
-  END { exit bad }' || fail=1
+# prefactor and exponent with finite errors, and 3 points; the laws with block errors are
+# weighted fits, chi^2 and the scale factor with them.
+while IFS=$'\t' read -r q a ae n ne points chi2 scale; do
+  for v in "$a" "$ae" "$n" "$ne"; do in_range "$v" -1e300 1e300 || { echo "FAIL: results.tsv: $q: $v"; fail=1; }; done
+  [ "$points" = 3 ] || { echo "FAIL: results.tsv: $q fitted on $points points"; fail=1; }
+  if [[ ! $q =~ _(ddof1|partial|tiled)$ ]]; then
+    in_range "$chi2" 0 1e300 && in_range "$scale" 1 1e300 || { echo "FAIL: results.tsv: $q is not a weighted fit"; fail=1; }
+  fi
+done <<< "$("$tools/kin-table" -q $dir/results.tsv -c quantity,prefactor,prefactor_error,exponent,exponent_error,points,chi_squared,error_scale)"
 # The mean flow is the shear profile: the least-squares slope of dvx against y over each frame's
 # grains, averaged over the frames, within 0.1 gdot of 0 (kin-nonaffine takes gdot y off; the
 # profile of these small flows fluctuates by several percent: kin-shear's, -0.055, -0.008 and
 # -0.006 gdot at I = 0.1, 0.3, 1). Both simulators keep it so while the height follows the
 # pressure (each grain's vx moves with the flow where the rescaling moves it); LAMMPS's flows
 # without that kept the slope the compaction left: 0.25 gdot too steep at I = 1.
-for I in $(awk '$1 == "INERTIA" { $1 = $2 = ""; print }' profile-tiny.mk); do
+for I in $(make -s --no-print-directory -f - PROFILE=tiny <<< $'include profile-tiny.mk\nall: ; @echo $(INERTIA)'); do
   "$tools/kin-convert" -q --columns y,dvx --to extxyz $dir/I$I/flow.xyz - | awk -v gdot="$I" -v I="$I" '
     function frame() { if (n > 1) { total += (syv - sy * sv / n) / (syy - sy * sy / n) / gdot; frames++ } }
     /^[0-9]+$/ { frame(); n = sy = sv = syy = syv = 0; getline; next }
