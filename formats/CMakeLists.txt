@@ -1,4 +1,5 @@
 add_library(formats
+  src/backend_table.cpp
   src/atomic_file.cpp
   src/box_codec.cpp
   src/box_override.cpp

@@ -7,6 +7,7 @@
 #include "kin/axes.hpp"
 #include "kin/error.hpp"
 #include "kin/formats/format.hpp"
+#include "kin/number_format.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -27,8 +28,8 @@ int main(int argc, char** argv) {
   app.add_option("files", files, "Input trajectories ('-' for stdin), then the output file ('-' for stdout)")
       ->required();
   app.add_option("-o,--output", output, "Output file ('-' for stdout); then every file named is an input");
-  app.add_option("--to", to, "Output format: lammps, extxyz, h5md or vtk")
-      ->check(CLI::IsMember({"lammps", "dump", "lammpstrj", "extxyz", "xyz", "h5md", "h5", "hdf5", "vtk"}));
+  app.add_option("--to", to, "Output format: " + kin::join(kin::formats::writable_format_names(), ','))
+      ->check(CLI::IsMember(kin::formats::writable_format_names(true)));
   app.add_option("--columns", columns,
                  "Keep only these columns (comma-separated), in kin's names "
                  "(id type x y z vx vy vz radius omegaz ...)");
@@ -60,7 +61,8 @@ int main(int argc, char** argv) {
       format = kin::formats::format_from_extension(output);
       if (!format) {
         throw CLI::ValidationError("output", "cannot tell the format of '" + output +
-                                                 "' from its extension; give --to lammps|extxyz|h5md|vtk");
+                                                 "' from its extension; give --to " +
+                                                 kin::join(kin::formats::writable_format_names(), '|'));
       }
     }
     std::vector<std::string> keep;

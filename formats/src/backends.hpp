@@ -1,5 +1,7 @@
 #pragma once
-// The format backends behind open_reader / open_writer; each lives in its own file.
+// The format backends behind open_reader / open_writer; each lives in its own file, and the
+// backend table (backend_table.cpp) has a row for each.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,5 +32,33 @@ bool looks_like_mercury(std::string_view first_line);
 std::vector<std::string> vtk_box_file_names(const std::string& data_path);
 // The .restart beside a MercuryDPM .data file (run.data and run.data.N: run.restart).
 std::string mercury_restart_path(const std::string& data_path);
+
+// A row of the backend table: how a format is recognised from content (never by name), read and
+// written. A format has one of the ways of reading: binary (magic at the start: HDF5, read from
+// a file or from bytes in memory), whole text (its first line matched, read whole: VTK's XML),
+// or text lines (its first line matched, read line by line).
+struct Backend {
+  Format format;
+  std::string_view title;                    // as messages name it ("H5MD")
+  std::vector<std::string_view> aliases;     // other names for --to
+  std::vector<std::string_view> extensions;  // without the dot
+  std::vector<std::string_view> prefixes;    // of a file name without an extension (LAMMPS's "dump.")
+  // What its content starts with, for the message on an unknown format ("a LAMMPS dump has
+  // 'ITEM: ...'"); for a binary format said apart ("H5MD is HDF5").
+  std::string_view looks;
+  std::string_view magic;      // binary
+  std::string_view container;  // a binary format's kind of file, for messages ("HDF5")
+  std::function<std::unique_ptr<Reader>(const std::string& path)> read_file;
+  std::function<std::unique_ptr<Reader>(std::string bytes, const std::string& name)> read_memory;
+  // Text: whether the first non-blank line is this format's; fallback lines are tried after
+  // every format's own (a TSV without kin's '#' lines).
+  std::function<bool(std::string_view line)> first_line, fallback_line;
+  std::function<std::unique_ptr<Reader>(std::string bytes, const std::string& name)> read_whole;
+  std::function<std::unique_ptr<Reader>(std::unique_ptr<LineReader> in)> read_lines;
+  std::function<std::unique_ptr<Writer>(const std::string& path)> write;  // empty: read only
+  std::string_view why_not_written;                                       // then: why
+};
+const std::vector<Backend>& backends();
+const Backend& backend(Format format);  // throws kin::Error for a format not in the table
 
 }  // namespace kin::formats

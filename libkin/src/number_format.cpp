@@ -297,4 +297,19 @@ std::optional<std::int64_t> parse_int(std::string_view s) {
   return v;
 }
 
+std::string join(const std::vector<std::string>& items, char separator) {
+  std::string out;
+  for (const auto& item : items) {
+    if (!out.empty()) out += separator;
+    out += item;
+  }
+  return out;
+}
+
+std::string join(const std::vector<double>& numbers, char separator) {
+  std::vector<std::string> items;
+  for (const double v : numbers) items.push_back(format_number(v));
+  return join(items, separator);
+}
+
 }  // namespace kin

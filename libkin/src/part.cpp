@@ -85,7 +85,7 @@ PartRecord PartRecord::from_text(const std::string& text) {
       const auto stride =
           slash == std::string::npos ? std::optional<std::int64_t>(1) : parse_int(run.substr(slash + 1));
       if (!first || !last || !stride || *stride < 1 || *last < *first || *first < 0 ||
-          (*last - *first) / *stride > 1e9) {
+          (*last - *first) / *stride > 1000000000) {
         throw Error("part record: '" + run + "' is not FIRST[-LAST[/STRIDE]]");
       }
       for (std::int64_t k = *first; k <= *last; k += *stride) r.add(source, k);

@@ -103,21 +103,6 @@ std::unique_ptr<Statistic> read_statistic(const Table& table) {
   throw Error("statistic '" + *name + "' is none kin knows (" + known_names() + ")");
 }
 
-std::string join(const std::vector<std::string>& items, char separator) {
-  std::string out;
-  for (const auto& item : items) {
-    if (!out.empty()) out += separator;
-    out += item;
-  }
-  return out;
-}
-
-std::string join(const std::vector<double>& numbers, char separator) {
-  std::vector<std::string> items;
-  for (const double v : numbers) items.push_back(format_number(v));
-  return join(items, separator);
-}
-
 void require_same(const std::string& setting, const std::string& theirs, const std::string& mine) {
   if (theirs != mine) throw Error(setting + " differs: " + theirs + " here, " + mine + " in the first table");
 }

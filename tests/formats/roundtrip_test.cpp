@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "kin/error.hpp"
 #include "support/compare.hpp"
 #include "support/io.hpp"
 #include "support/random_frame.hpp"
@@ -87,6 +88,32 @@ INSTANTIATE_TEST_SUITE_P(Boxes, RoundTrip,
                            return std::to_string(param_info.param.dim) + "D" +
                                   (param_info.param.tilted ? "Tilted" : "Orthogonal");
                          });
+
+}  // namespace
+}  // namespace kin
+
+namespace kin {
+namespace {
+
+// Every format the backend table writes is found by its name, by the extension it writes, and
+// by its content when read back.
+TEST(BackendTable, EveryWrittenFormatIsFoundByNameExtensionAndContent) {
+  test::TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> extension_of{
+      {"lammps", "dump"}, {"extxyz", "xyz"}, {"h5md", "h5"}, {"vtk", "vtp"}};
+  ASSERT_EQ(formats::writable_format_names().size(), extension_of.size());
+  for (const auto& [name, extension] : extension_of) {
+    const auto format = formats::parse_format(name);
+    ASSERT_TRUE(format) << name;
+    EXPECT_EQ(formats::to_string(*format), name);
+    const std::string path = dir.file("f." + extension);
+    EXPECT_EQ(formats::format_from_extension(path), format) << path;
+    test::write_all(path, *format, {test::random_frame({.dim = 2, .tilted = false, .n = 20, .seed = 3})});
+    EXPECT_EQ(formats::open_reader(path)->format(), *format) << path;
+  }
+  EXPECT_FALSE(formats::parse_format("nope"));
+  EXPECT_THROW(formats::open_writer(dir.file("t.tsv"), formats::Format::Table), Error);
+}
 
 }  // namespace
 }  // namespace kin

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace kin {
 
@@ -31,5 +32,9 @@ const char* parse_int_field(const char* p, const char* last, std::int64_t& v);
 // Whole-token parses: nullopt unless every character of s is consumed.
 std::optional<double> parse_double(std::string_view s);
 std::optional<std::int64_t> parse_int(std::string_view s);
+
+// "a,b,c": items, or numbers in shortest round-trip form, with a separator between them.
+std::string join(const std::vector<std::string>& items, char separator = ',');
+std::string join(const std::vector<double>& numbers, char separator = ',');
 
 }  // namespace kin

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "kin/frame.hpp"
+#include "kin/number_format.hpp"
 #include "kin/part.hpp"
 #include "kin/table.hpp"
 
@@ -95,10 +96,7 @@ std::optional<PartRecord> read_part(const Table& table);
 // Adds theirs to mine (mine becomes nullopt when either is); throws when a frame is in both.
 void merge_parts(std::optional<PartRecord>& mine, const std::optional<PartRecord>& theirs);
 
-// Helpers of the statistics' table forms and merges.
-// "a,b,c"; numbers in shortest round-trip form.
-std::string join(const std::vector<std::string>& items, char separator = ',');
-std::string join(const std::vector<double>& numbers, char separator = ',');
+// Helpers of the statistics' table forms and merges (and kin::join, kin/number_format.hpp).
 // Throws "<setting> differs: A here, B in the first table" unless a == b.
 void require_same(const std::string& setting, const std::string& theirs, const std::string& mine);
 // meta values: integers as integers, reals in shortest round-trip form.

@@ -12,17 +12,37 @@
 
 namespace kin::formats {
 
+// A format: its name, one row of the backend table (formats/src/backend_table.cpp: how it is
+// sniffed, read and written, its aliases and extensions). The formats kin has are named below;
+// a format added to the table is a Format by its name without any change here.
 // Table: a TSV result table ('#' header lines, a line of names, rows), read only, as frames
 // of real columns holding its rows, so that the statistics tools read tables and streams alike.
 // Vtk: VTK XML particle files (.vtp, .vtu, their parallel pieces, .pvd collections).
 // MercuryData: MercuryDPM's .data files (read only).
-enum class Format { LammpsDump, ExtXyz, H5md, Table, Vtk, MercuryData };
+class Format {
+ public:
+  constexpr explicit Format(std::string_view name) : name_(name) {}
+  constexpr std::string_view name() const { return name_; }
+  friend constexpr bool operator==(const Format& a, const Format& b) { return a.name_ == b.name_; }
+  static const Format LammpsDump, ExtXyz, H5md, Table, Vtk, MercuryData;
 
-std::string_view to_string(Format format);  // "lammps", "extxyz", "h5md", "table", "vtk"
-// Accepts the names above and common aliases (dump, lammpstrj, xyz, h5, hdf5).
+ private:
+  std::string_view name_;
+};
+inline constexpr Format Format::LammpsDump{"lammps"};
+inline constexpr Format Format::ExtXyz{"extxyz"};
+inline constexpr Format Format::H5md{"h5md"};
+inline constexpr Format Format::Table{"table"};
+inline constexpr Format Format::Vtk{"vtk"};
+inline constexpr Format Format::MercuryData{"mercurydpm"};
+
+std::string_view to_string(Format format);  // "lammps", "extxyz", "h5md", "table", "vtk", "mercurydpm"
+// A format by its name or an alias (dump, lammpstrj, xyz, h5, hdf5, vtp, ...).
 std::optional<Format> parse_format(std::string_view name);
 // The format a file name implies by its extension (".gz" looked through), if any.
 std::optional<Format> format_from_extension(std::string_view path);
+// The names (and, with aliases, every other name) of the formats kin writes, for --to.
+std::vector<std::string> writable_format_names(bool with_aliases = false);
 
 class Reader {
  public:
