@@ -5,7 +5,9 @@ add_library(kin
   src/box.cpp
   src/correlation.cpp
   src/correlation_columns.cpp
+  src/correlation_map.cpp
   src/defaults.cpp
+  src/fft_grid.cpp
   src/frame.cpp
   src/table.cpp
   src/grains.cpp

@@ -67,6 +67,8 @@ class CorrelationAlongY {
 // The integral of c over x from x[0] to x.back() by trapezoids.
 double integrate(const std::vector<double>& x, const std::vector<double>& c);
 
+class FftGrid;  // its FFT plans (libkin/src/fft_grid.hpp)
+
 class CorrelationMap {
  public:
   // A grid of about `spacing` across (fixed by the first frame's box: n_a = round(L_a/spacing)
@@ -114,7 +116,6 @@ class CorrelationMap {
   void merge(const CorrelationMap& other);
 
  private:
-  struct Plans;
   double interpolated(double i, double j, int k) const;
   double spacing_, width_;
   std::array<int, 3> cells_;
@@ -124,7 +125,7 @@ class CorrelationMap {
   // Sums over frames of the edge vectors (rows a, b, c).
   double edges_[3][3] = {};
   std::int64_t frames_ = 0;
-  Plans* plans_ = nullptr;
+  std::unique_ptr<FftGrid> plans_;  // made by the first frame
 };
 
 }  // namespace kin
