@@ -9,6 +9,7 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/KinWarnings.cmake)
+include(cmake/KinLibrary.cmake)
 
 option(KIN_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(KIN_FUZZ "Build the libFuzzer targets (clang only)" OFF)

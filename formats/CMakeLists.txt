@@ -1,4 +1,4 @@
-add_library(formats
+kin_library(formats EXPORT_NAME formats OUTPUT_NAME kin_formats SOURCES
   src/backend_table.cpp
   src/atomic_file.cpp
   src/box_codec.cpp
@@ -33,17 +33,5 @@ add_library(formats
   src/vtk_writer.cpp
   src/zstd_source.cpp
 )
-add_library(kin::formats ALIAS formats)
-target_compile_features(formats PUBLIC cxx_std_20)
-target_include_directories(formats PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(formats PUBLIC kin::kin PRIVATE ZLIB::ZLIB hdf5::hdf5 OpenMP::OpenMP_CXX pugixml::pugixml PkgConfig::ZSTD)
 target_compile_definitions(formats PRIVATE KIN_VERSION="${PROJECT_VERSION}")
-set_target_properties(formats PROPERTIES EXPORT_NAME formats OUTPUT_NAME kin_formats POSITION_INDEPENDENT_CODE ON)
-kin_set_warnings(formats)
-
-install(TARGETS formats EXPORT kinTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

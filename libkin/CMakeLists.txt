@@ -1,4 +1,4 @@
-add_library(kin
+kin_library(kin EXPORT_NAME kin SOURCES
   src/affine.cpp
   src/axes.cpp
   src/block_average.cpp
@@ -30,16 +30,4 @@ add_library(kin
   src/velocity_gradient.cpp
   src/zones.cpp
 )
-add_library(kin::kin ALIAS kin)
-target_compile_features(kin PUBLIC cxx_std_20)
-target_include_directories(kin PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-set_target_properties(kin PROPERTIES EXPORT_NAME kin POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(kin PRIVATE Eigen3::Eigen GSL::gsl fmt::fmt OpenMP::OpenMP_CXX PkgConfig::FFTW3)
-kin_set_warnings(kin)
-
-install(TARGETS kin EXPORT kinTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

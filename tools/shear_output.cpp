@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
@@ -24,11 +23,6 @@ std::uint64_t crc_of(std::uint64_t crc, std::string_view bytes) {
   return crc;
 }
 
-// The checkpoint's extra bytes: "frames BYTES crc CRC".
-std::string frames_record(std::uint64_t bytes, std::uint64_t crc) {
-  return "frames " + std::to_string(bytes) + " crc " + std::to_string(crc);
-}
-
 }  // namespace
 
 Checkpoint load_checkpoint(const std::string& path) {
@@ -39,13 +33,8 @@ Checkpoint load_checkpoint(const std::string& path) {
   try {
     std::string extra;
     auto run = sim::PlaneShearRun::load(in, &extra);
-    std::istringstream record(extra);
-    std::string frames, crc;
-    Checkpoint c{std::move(run)};
-    if (!(record >> frames >> c.frames_bytes >> crc >> c.frames_crc) || frames != "frames" || crc != "crc") {
-      throw Error("not a checkpoint of kin-shear (no record of its frames file)");
-    }
-    return c;
+    const auto record = sim::FramesRecord::parse(extra);
+    return Checkpoint{std::move(run), record.bytes, record.crc};
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
   } catch (const std::exception& e) {  // the stream's own ("basic_filebuf::underflow error")
@@ -110,7 +99,7 @@ void ShearOutput::write(const Frame& frame) {
 
 void ShearOutput::checkpoint(const sim::PlaneShearRun& run) {
   std::ostringstream out;
-  run.save(out, frames_record(frames_bytes_, frames_crc_));
+  run.save(out, sim::FramesRecord{frames_bytes_, frames_crc_}.text());
   formats::write_file_atomically(checkpoint_, out.str());
 }
 

@@ -7,13 +7,17 @@
 // one with a single bit changed anywhere is refused.
 #include <zlib.h>
 
+#include <algorithm>
 #include <istream>
 #include <iterator>
+#include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "codec.hpp"
 #include "kin/error.hpp"
+#include "kin/number_format.hpp"
 #include "kin/sim/plane_shear.hpp"
 #include "kin/sim/simulation.hpp"
 
@@ -251,6 +255,28 @@ PlaneShearRun PlaneShearRun::load(std::istream& in, std::string* extra) {
   run.intervals_done_ = done;
   if (extra) *extra = std::move(kept);
   return run;
+}
+
+std::string FramesRecord::text() const { return "frames " + std::to_string(bytes) + " crc " + std::to_string(crc); }
+
+FramesRecord FramesRecord::parse(std::string_view text) {
+  // Exactly four words: "frames", a count, "crc", a count.
+  std::vector<std::string_view> words;
+  for (std::size_t at = 0; at < text.size();) {
+    const auto end = std::min(text.find(' ', at), text.size());
+    if (end > at) words.push_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  const auto number = [&](std::size_t k) -> std::optional<std::uint64_t> {
+    const auto v = words.size() == 4 ? parse_int(words[k]) : std::nullopt;
+    if (!v || *v < 0) return std::nullopt;
+    return static_cast<std::uint64_t>(*v);
+  };
+  const auto bytes = number(1), crc = number(3);
+  if (words.size() != 4 || words[0] != "frames" || words[2] != "crc" || !bytes || !crc) {
+    throw Error("not a checkpoint of kin-shear (no record of its frames file)");
+  }
+  return {*bytes, *crc};
 }
 
 }  // namespace kin::sim

@@ -253,3 +253,21 @@ TEST(Shear, BadParametersAreRefused) {
 
 }  // namespace
 }  // namespace kin::sim
+
+namespace kin::sim {
+namespace {
+
+// The frames file's record in a checkpoint reads back exactly, and nothing else reads as one.
+TEST(FramesRecord, RoundTripsAndRefusesAnythingElse) {
+  const FramesRecord r{123456789012345, 4294967295};
+  const auto back = FramesRecord::parse(r.text());
+  EXPECT_EQ(back.bytes, r.bytes);
+  EXPECT_EQ(back.crc, r.crc);
+  for (const char* bad : {"", "frames 12 crc", "frames -1 crc 3", "frames 1 crc 2 more", "frames x crc 2",
+                          "bytes 1 crc 2", "frames 1 sum 2"}) {
+    EXPECT_THROW(FramesRecord::parse(bad), Error) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace kin::sim

@@ -73,4 +73,16 @@ class PlaneShearRun {
   std::int64_t steps_per_interval_ = 0, preshear_intervals_ = 0, frames_total_ = 0, intervals_done_ = 0;
 };
 
+// A trajectory written beside a checkpoint (kin-shear's frames file): its length and CRC-32 when
+// the checkpoint was saved, kept as the checkpoint's extra bytes ("frames BYTES crc CRC"), so that
+// a restart can tell the frames file is the one the checkpoint was written beside.
+struct FramesRecord {
+  std::uint64_t bytes = 0;
+  std::uint64_t crc = 0;
+  std::string text() const;
+  // Throws kin::Error "not a checkpoint of kin-shear (no record of its frames file)" on
+  // anything but the text of a record.
+  static FramesRecord parse(std::string_view text);
+};
+
 }  // namespace kin::sim
