@@ -1,13 +1,20 @@
 # Fig. 7: REV curves of eps_s (normalised by <sigma>(W_max)), and W0 against I with eq. (7).
+# Each legend where no data is: the curves' below their ends, the sizes' above them (top right, it
+# covered the curves of the lowest I).
 load "common.gp"
 set multiplot layout 1,2
 pick(c) = strcol(1) eq c ? 1 : 1/0
 set xlabel "cell side W / d"
-set ylabel "<sigma>(W) / <sigma>(W_max)"
+set ylabel "<sigma>(W) / <sigma>(W_{max})"
 set title "REV curves, eps_s"
+set key inside bottom right vertical maxcols 1 samplen 2
 plot for [k=1:n_runs] run(k)."/rev.tsv" using 6:($5*pick("eps_s")) with linespoints pt 7 ps 0.4 title label(k), \
      0.95 lc "gray" dt 2 notitle
+# (The top decade kept clear for the legend.)
+set key inside top right vertical maxcols 1
+set yrange [1:300]
 set logscale xy
+set format x "10^{%L}"
 set xlabel "I"
 set ylabel "W_0 / d"
 set title "REV size, eq. (7)"

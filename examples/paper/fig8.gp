@@ -3,6 +3,7 @@ load "common.gp"
 set terminal pngcairo size 600,450 font "DejaVu Sans,11"
 set output out
 set logscale xy
+set format x "10^{%L}"
 set xlabel "I"
 set ylabel "W_0 / d"
 s = dir."/summary.tsv"

@@ -6,6 +6,7 @@ set ylabel "C(Delta)"
 set title "spatial correlation of v_y"
 plot for [k=1:n_runs] run(k)."/corr.tsv" using 1:2 with lines title label(k), 0 lc "gray" notitle
 set logscale x
+set format x "10^{%L}"
 set xlabel "I"
 set ylabel "length / d"
 set title "correlation length and REV size"
