@@ -5,6 +5,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <system_error>
@@ -310,6 +311,12 @@ std::string join(const std::vector<double>& numbers, char separator) {
   std::vector<std::string> items;
   for (const double v : numbers) items.push_back(format_number(v));
   return join(items, separator);
+}
+
+std::string readable(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 }  // namespace kin

@@ -157,11 +157,7 @@ std::vector<std::string> column_list(const std::string& option, const std::strin
   return names;
 }
 
-std::string readable(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string readable(double v) { return kin::readable(v); }
 
 namespace {
 

@@ -37,4 +37,7 @@ std::optional<std::int64_t> parse_int(std::string_view s);
 std::string join(const std::vector<std::string>& items, char separator = ',');
 std::string join(const std::vector<double>& numbers, char separator = ',');
 
+// A number as a message says it: six significant digits (%g), not the exact round-trip form.
+std::string readable(double v);
+
 }  // namespace kin

@@ -15,12 +15,6 @@ namespace kin {
 
 namespace {
 
-std::string readable(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 std::string grid_text(const CorrelationMap::State& s) {
   std::vector<std::string> n{std::to_string(s.n[0]), std::to_string(s.n[1])};
   if (s.dim == 3) n.push_back(std::to_string(s.n[2]));
