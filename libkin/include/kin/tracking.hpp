@@ -1,0 +1,76 @@
+#pragma once
+// Grains followed through time under periodic and Lees-Edwards images: each grain's nonaffine
+// position, its reference position plus every step's nonaffine displacement, so that the
+// displacement between any two frames (a mean-square displacement's lag, a D2min's reference) is
+// the difference of two positions, however often the grain crossed a face.
+//
+// Frames are matched by id, never by row order. Between two frames a and b (dt apart) a grain's
+// displacement is rb' - ra - (affine motion), rb' the image of its position in b that makes it
+// shortest (frames sparse enough to move a grain further than Lx/2 affinely are unwrapped
+// right; a box flip of LAMMPS's fix deform changes no image). The affine motion:
+//   x: the integral of gdot (y - y_c) dt from a to b by the trapezoid rule, gdot the boxes'
+//      Lees-Edwards rate (0 for a box that is not sheared), y_c their centres, y the grain's
+//      at a and at b (exact for a constant gdot and a grain that moves uniformly in y: the error
+//      of a general path is gdot dt (the deviation of its y from the chord), tests/libkin);
+//   y: where the box height changes (a constant-pressure run rescales y about the centre), the
+//      homothety y_c(b) + (y - y_c(a)) Ly(b) / Ly(a), said in notes().
+// The box's other edges must not change length.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "kin/frame.hpp"
+
+namespace kin {
+
+class GrainTracker {
+ public:
+  struct Options {
+    std::optional<double> dt;  // the time between frames, for frames that carry none
+  };
+  explicit GrainTracker(Options options = {});
+
+  // The next frame in time: the first is the reference, whose ids are the grains followed.
+  // Throws kin::Error for a frame without ids, with ids twice, with no id in common with the
+  // reference, not later in time than the last, of another dimension, or whose box changed an
+  // edge's length other than the height.
+  void add(const Frame& frame);
+  std::int64_t frames() const { return frames_; }
+
+  // The grains followed (the reference frame's ids, in its order), and each one's nonaffine
+  // position as of the last frame that held it (present() says whether the last frame did; a
+  // grain back after missing frames takes one step from where it was last seen).
+  const std::vector<std::int64_t>& ids() const { return ids_; }
+  const std::vector<Vec3>& positions() const { return positions_; }
+  // Per grain, whether the last frame holds it.
+  const std::vector<bool>& present() const { return present_; }
+  // Of the last frame: grains of the reference it does not hold; grains it holds that the
+  // reference does not (not followed).
+  std::int64_t missing() const { return missing_; }
+  std::int64_t strangers() const { return strangers_; }
+  // The time of the last frame (from the frames, else frames x dt).
+  double time() const { return time_; }
+  // What a reader should know of how the steps were taken (the height's homothety), once each.
+  const std::vector<std::string>& notes() const { return notes_; }
+
+ private:
+  Options options_;
+  std::int64_t frames_ = 0;
+  std::vector<std::int64_t> ids_;
+  std::unordered_map<std::int64_t, std::size_t> index_;
+  std::vector<Vec3> positions_;
+  std::vector<bool> present_;
+  // Each grain's last position as its frame held it, that frame's box and time.
+  std::vector<Vec3> last_;
+  std::vector<std::int64_t> last_frame_;
+  std::vector<Box> boxes_;  // of each frame so far, for a grain last seen frames ago
+  std::vector<double> times_;
+  int dim_ = 0;
+  double time_ = 0.0;
+  std::int64_t missing_ = 0, strangers_ = 0;
+  std::vector<std::string> notes_;
+};
+
+}  // namespace kin

@@ -1,0 +1,130 @@
+#include "kin/tracking.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "kin/error.hpp"
+#include "kin/number_format.hpp"
+
+namespace kin {
+
+namespace {
+
+double rate_of(const Box& box) { return box.sheared ? box.shear_rate : 0.0; }
+
+// The nonaffine displacement of a grain from ra (in box a) to rb (in box b), dt later: over the
+// images of rb near the one that minimum_image would pick, the shortest rb' - ra - affine.
+Vec3 nonaffine_step(const Vec3& ra, const Box& a, const Vec3& rb, const Box& b, double dt, int dim) {
+  const double yca = a.centre()[1], ycb = b.centre()[1];
+  const double stretch = b.length(1) / a.length(1);
+  const double y_expected = ycb + (ra[1] - yca) * stretch;
+  const double ga = rate_of(a), gb = rate_of(b);
+  const auto step = [&](const Vec3& r) {
+    const double x_affine = 0.5 * dt * (ga * (ra[1] - yca) + gb * (r[1] - ycb));
+    return Vec3{r[0] - ra[0] - x_affine, r[1] - y_expected, dim == 3 ? r[2] - ra[2] : 0.0};
+  };
+  // The image counts that bring the step nearest: first guesses from the step itself, then the
+  // neighbours of each guess (a tilt, or the trapezoid's dependence on y, can move the best one).
+  const Vec3 d0 = step(rb);
+  const int nc0 = dim == 3 && b.periodic[2] ? -static_cast<int>(std::nearbyint(d0[2] / b.length(2))) : 0;
+  const int nb0 = b.periodic[1] ? -static_cast<int>(std::nearbyint(d0[1] / b.length(1))) : 0;
+  Vec3 best = d0;
+  double best2 = std::numeric_limits<double>::infinity();
+  const int zs = dim == 3 && b.periodic[2] ? 1 : 0, ys = b.periodic[1] ? 1 : 0;
+  for (int nc = nc0 - zs; nc <= nc0 + zs; ++nc) {
+    for (int nb = nb0 - ys; nb <= nb0 + ys; ++nb) {
+      const Vec3 shift = b.image_shift(0, nb, nc);
+      const Vec3 r{rb[0] + shift[0], rb[1] + shift[1], rb[2] + shift[2]};
+      Vec3 d = step(r);
+      if (b.periodic[0]) d[0] -= std::nearbyint(d[0] / b.length(0)) * b.length(0);
+      const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (d2 < best2) best2 = d2, best = d;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+GrainTracker::GrainTracker(Options options) : options_(options) {}
+
+void GrainTracker::add(const Frame& frame) {
+  if (!frame.has("id")) throw Error("the frame has no id column: grains are followed by id");
+  const auto id = frame.integer("id");
+  const auto x = frame.real("x"), y = frame.real("y");
+  const auto z = frame.dim == 3 ? frame.real("z") : std::span<const double>();
+  double t = frame.time;
+  if (std::isnan(t)) {
+    if (!options_.dt) throw Error("the frame carries no time: give the time between frames (--dt)");
+    t = static_cast<double>(frames_) * *options_.dt;
+  }
+  if (frames_ == 0) {
+    dim_ = frame.dim;
+    ids_.assign(id.begin(), id.end());
+    for (std::size_t i = 0; i < ids_.size(); ++i) {
+      if (!index_.emplace(ids_[i], i).second) throw Error("id " + std::to_string(ids_[i]) + " is in the frame twice");
+    }
+    positions_.resize(ids_.size());
+    last_.resize(ids_.size());
+    for (std::size_t i = 0; i < ids_.size(); ++i) {
+      last_[i] = positions_[i] = {x[i], y[i], dim_ == 3 ? z[i] : 0.0};
+    }
+    present_.assign(ids_.size(), true);
+    last_frame_.assign(ids_.size(), 0);
+    boxes_ = {frame.box};
+    times_ = {t};
+    time_ = t;
+    frames_ = 1;
+    return;
+  }
+  if (frame.dim != dim_) {
+    throw Error("the frame is " + std::to_string(frame.dim) + "D, the first was " + std::to_string(dim_) + "D");
+  }
+  if (!(t > time_)) {
+    throw Error("the frame's time " + format_number(t) + " is not after the last frame's (" + format_number(time_) +
+                ")");
+  }
+  const Box& first = boxes_.front();
+  for (int a = 0; a < dim_; ++a) {
+    if (a != 1 && frame.box.length(a) != first.length(a)) {
+      throw Error(std::string("the box's ") + "xyz"[a] + " length changed (" + format_number(first.length(a)) + " -> " +
+                  format_number(frame.box.length(a)) + "): only the height may change between frames");
+    }
+  }
+  if (frame.box.length(1) != boxes_.back().length(1)) {
+    const std::string note = "the box height changes between frames: its homothety about the centre is removed from y";
+    if (notes_.empty()) notes_.push_back(note);
+  }
+  std::vector<bool> seen(ids_.size(), false);
+  std::int64_t strangers = 0, common = 0;
+  for (std::size_t k = 0; k < id.size(); ++k) {
+    const auto it = index_.find(id[k]);
+    if (it == index_.end()) {
+      ++strangers;
+      continue;
+    }
+    const std::size_t i = it->second;
+    if (seen[i]) throw Error("id " + std::to_string(id[k]) + " is in the frame twice");
+    seen[i] = true;
+    ++common;
+    const Vec3 r{x[k], y[k], dim_ == 3 ? z[k] : 0.0};
+    const auto from = static_cast<std::size_t>(last_frame_[i]);
+    const Vec3 d = nonaffine_step(last_[i], boxes_[from], r, frame.box, t - times_[from], dim_);
+    for (int a = 0; a < 3; ++a) positions_[i][a] += d[a];
+    last_[i] = r;
+    last_frame_[i] = frames_;
+  }
+  if (common == 0) throw Error("the frame has no id in common with the first frame");
+  missing_ = 0;
+  for (std::size_t i = 0; i < ids_.size(); ++i) {
+    present_[i] = seen[i];
+    missing_ += !seen[i];
+  }
+  strangers_ = strangers;
+  boxes_.push_back(frame.box);
+  times_.push_back(t);
+  time_ = t;
+  ++frames_;
+}
+
+}  // namespace kin
