@@ -23,6 +23,7 @@ kin_library(kin EXPORT_NAME kin SOURCES
   src/rev.cpp
   src/statistic.cpp
   src/statistics/correlation.cpp
+  src/statistics/msd.cpp
   src/statistics/pdf.cpp
   src/statistics/rev.cpp
   src/statistics/zones.cpp

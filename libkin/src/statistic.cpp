@@ -5,6 +5,7 @@
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
 #include "kin/statistics/correlation.hpp"
+#include "kin/statistics/msd.hpp"
 #include "kin/statistics/pdf.hpp"
 #include "kin/statistics/rev.hpp"
 #include "kin/statistics/zones.hpp"
@@ -22,7 +23,8 @@ struct Registry {
   std::mutex lock;
   // libkin's statistics, one row each: a new one in libkin is its file and a row here.
   std::vector<StatisticKind> kinds{kind_of<PdfStatistic>("kin-pdf"), kind_of<RevStatistic>("kin-rev"),
-                                   kind_of<CorrelationStatistic>("kin-corr"), kind_of<ZonesStatistic>("kin-zones")};
+                                   kind_of<CorrelationStatistic>("kin-corr"), kind_of<ZonesStatistic>("kin-zones"),
+                                   kind_of<MsdStatistic>("kin-msd")};
 };
 
 Registry& registry() {

@@ -1,0 +1,90 @@
+#pragma once
+// MsdStatistic ("msd", kin-msd): the mean-square nonaffine displacement of grains followed
+// through time (GrainTracker), per component and lag tau = 1..max_lag frames, over every time
+// origin (or the first alone, as LAMMPS's compute msd), with the non-Gaussian parameter
+// alpha2 = <d^4> / (3 <d^2>^2) - 1 per component and the diffusion coefficients
+// D = (slope of msd over the fitted lags) / 2 per component. D's error: the spread of the same
+// slope over blocks of origins (the origins split into `blocks` runs of consecutive origins
+// of the run's frames), sd / sqrt(blocks). Grain pairs (origin, origin + tau) in which a frame
+// lacks the grain take no part, and are counted. Frames must be evenly spaced in time.
+// Parts of a run split by origins (shard_k of shard_n, by stride) merge into the whole run's
+// statistic: each part is given every frame, and its part record holds its origins.
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kin/statistic.hpp"
+#include "kin/tracking.hpp"
+
+namespace kin {
+
+struct MsdSettings {
+  std::int64_t max_lag = 1;               // in frames
+  bool first_origin_only = false;         // LAMMPS's compute msd: every lag from the first frame
+  std::int64_t run_frames = 0;            // the run's frame count (the origins' blocks), > max_lag
+  int blocks = 5;                         // of origins, for D's error (1: no error)
+  double fit_from = 0.5;                  // D fits the lags from fit_from max_lag to max_lag
+  std::int64_t shard_k = 1, shard_n = 1;  // the origins o with o % shard_n == shard_k - 1
+  std::optional<double> dt;               // the time between frames, for frames that carry none
+};
+
+class MsdStatistic final : public Statistic {
+ public:
+  static constexpr std::string_view kName = "msd";
+  explicit MsdStatistic(MsdSettings settings);
+  static std::unique_ptr<Statistic> from_table(const Table& table);
+
+  std::string_view name() const override { return kName; }
+  void add(const Frame& frame) override;
+  // The same, the frame being `index` of the input whose identity is `source`: the part record
+  // holds the frames that are this statistic's origins (add(frame) records them as "frames").
+  void add(const Frame& frame, const std::string& source, std::int64_t index);
+  void merge(const Statistic& other) override;
+  void reset() override;
+  Table table() const override;
+  void require_result() const override;  // some pair at every lag (of a whole run)
+  std::vector<std::string> warnings() const override;
+
+  const MsdSettings& settings() const { return settings_; }
+  int dimension() const { return dim_; }
+  double dt() const { return dt_; }
+  // <d_a^2>(lag) over every pair (a: 0 x, 1 y, 2 z), lag from 1; and D_a with its error.
+  double msd(int axis, std::int64_t lag) const;
+  double alpha2(int axis, std::int64_t lag) const;
+  double diffusion(int axis) const;
+  double diffusion_error(int axis) const;
+  std::int64_t pairs(std::int64_t lag) const;
+  // How the grains were followed (GrainTracker::notes).
+  const std::vector<std::string>& notes() const { return tracker_.notes(); }
+
+ private:
+  struct Sums {
+    std::int64_t pairs = 0, origins = 0;
+    double d2[3] = {0, 0, 0}, d4[3] = {0, 0, 0};
+  };
+  Sums& at(int block, std::int64_t lag) { return sums_[static_cast<std::size_t>(block * settings_.max_lag + lag - 1)]; }
+  const Sums& at(int block, std::int64_t lag) const {
+    return sums_[static_cast<std::size_t>(block * settings_.max_lag + lag - 1)];
+  }
+  Sums total(std::int64_t lag) const;
+  int block_of(std::int64_t origin) const;
+  double slope(int axis, int block) const;  // -1: every block
+
+  MsdSettings settings_;
+  GrainTracker tracker_;
+  // The last max_lag + 1 frames' positions and presence, newest last, with their index.
+  struct Held {
+    std::int64_t index;
+    std::vector<Vec3> positions;
+    std::vector<bool> present;
+  };
+  std::deque<Held> window_;
+  std::vector<Sums> sums_;  // [block][lag - 1]
+  int dim_ = 0;
+  double dt_ = 0.0, first_time_ = 0.0;
+  std::int64_t frames_ = 0, skipped_ = 0;  // grain pairs without the grain in one frame
+};
+
+}  // namespace kin

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# kin-msd on a DEM run: parts of the origins (--shard K/N) merge into the unsplit table; the
+# first origin alone; frames it cannot follow are refused in one line.
+TOOLS=$1
+source "$(dirname "$0")/lib.sh"
+same=$(cd "$(dirname "$0")" && pwd)/same_table.py
+cd "$work"
+"$TOOLS/kin-shear" -q -I 0.1 -N 400 -L 20 --preshear 0.5 --strain 1.1 --every 0.1 -o run.xyz
+expect_status 0 "$TOOLS/kin-msd" -q --max-lag 5 --blocks 2 run.xyz
+cp "$work/out" all.tsv
+grep -q '^# D_y=' all.tsv && pass || fail "no D_y in $(head -20 all.tsv)"
+for n in 2 3 7; do
+  parts=()
+  for k in $(seq "$n"); do
+    "$TOOLS/kin-msd" -q --max-lag 5 --blocks 2 --shard "$k/$n" run.xyz > "p$k.tsv" || fail "part $k/$n"
+    parts+=("p$k.tsv")
+  done
+  "$TOOLS/kin-merge" "${parts[@]}" > merged.tsv || fail "merging $n parts"
+  python3 "$same" all.tsv merged.tsv > diff.txt && pass || fail "$n parts: $(cat diff.txt)"
+  rm -f p*.tsv
+done
+# The same part twice is refused (its origins are in both).
+"$TOOLS/kin-msd" -q --max-lag 5 --blocks 2 --shard 1/2 run.xyz > p1.tsv
+cp p1.tsv copy.tsv
+expect_status 1 "$TOOLS/kin-merge" p1.tsv copy.tsv
+# --origin first: lag k is the displacement from frame 0, one origin each.
+expect_status 0 "$TOOLS/kin-msd" -q --max-lag 10 --origin first --blocks 1 run.xyz
+[ "$("$TOOLS/kin-table" "$work/out" -c origins | sort -u)" = 1 ] && pass || fail "--origin first: $(cat "$work/out")"
+
+# What it cannot follow.
+"$TOOLS/kin-convert" -q --columns x,y,vx,vy run.xyz noids.xyz
+expect_status 1 "$TOOLS/kin-msd" -q --max-lag 2 noids.xyz
+grep -q "no id column" "$work/err" && pass || fail "no ids: $(cat "$work/err")"
+"$TOOLS/kin-convert" -q --frames 0:3 run.xyz a.xyz && "$TOOLS/kin-convert" -q --frames 4:8 run.xyz b.xyz
+expect_status 1 "$TOOLS/kin-msd" -q --max-lag 2 a.xyz b.xyz
+grep -q "not evenly spaced in time" "$work/err" && pass || fail "uneven: $(cat "$work/err")"
+expect_status 2 "$TOOLS/kin-msd" -q --max-lag 11 run.xyz
+expect_stderr "kin-msd: error: --max-lag 11 is not shorter than the run (11 frames)"
+finish
