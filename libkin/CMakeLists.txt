@@ -26,6 +26,7 @@ kin_library(kin EXPORT_NAME kin SOURCES
   src/statistics/msd.cpp
   src/statistics/pdf.cpp
   src/statistics/rev.cpp
+  src/statistics/vacf.cpp
   src/statistics/zones.cpp
   src/tracking.cpp
   src/units.cpp

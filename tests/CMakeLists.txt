@@ -27,6 +27,7 @@ kin_unit_test(libkin_tests
   libkin/rev_test.cpp
   libkin/statistics_test.cpp
   libkin/tracking_test.cpp
+  libkin/vacf_test.cpp
   libkin/velocity_gradient_test.cpp
   libkin/zones_test.cpp)
 kin_unit_test(sim_tests

@@ -3,6 +3,7 @@
 #include "common/cli.hpp"
 #include "common/frames.hpp"
 #include "common/statistics.hpp"
+#include "common/time_options.hpp"
 #include "kin/statistics/msd.hpp"
 
 int main(int argc, char** argv) {
@@ -18,49 +19,34 @@ int main(int argc, char** argv) {
       "kin-merge adds the parts up into the whole run's table.",
       "kin-msd"};
   kin::tools::FrameInput input;
+  kin::tools::TimeOptions time;
   kin::tools::Verbosity verbosity;
-  std::int64_t max_lag = 0;
   std::string origin = "all";
-  int blocks = 5;
   double fit_from = 0.5;
-  std::optional<double> dt;
   kin::tools::add_frame_input(app, input);
-  app.add_option("--max-lag", max_lag, "The longest lag, in frames (default: half the frames)")
-      ->check(kin::tools::integer_range(1, 1 << 30));
+  kin::tools::add_time_options(app, time);
   app.add_option("--origin", origin, "Time origins: all, or first (every lag from the first frame)")
       ->capture_default_str()
       ->check(CLI::IsMember({"all", "first"}));
-  app.add_option("--blocks", blocks, "Blocks of consecutive origins for D's error")
-      ->capture_default_str()
-      ->check(kin::tools::integer_range(1, 1000));
   app.add_option("--fit-from", fit_from, "D fits msd over the lags from this fraction of --max-lag on")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.99));
-  app.add_option("--dt", dt, "The time between frames, for frames that carry no time")->check(kin::tools::positive());
   kin::tools::add_verbosity(app, verbosity);
   kin::tools::declare_stdout(app);
   return kin::tools::run(app, argc, argv, [&] {
-    // --shard parts the origins, not the frames: each part reads every frame.
-    const kin::tools::Shard origins = input.shard;
-    input.shard = {};
     input.columns = {"id"};
-    kin::tools::FrameSource source = kin::tools::open_frames(app, input);
+    auto run = kin::tools::open_time_run(app, input, time);
     kin::MsdSettings settings;
-    settings.run_frames = source.count_selected();
-    settings.max_lag = max_lag > 0 ? max_lag : settings.run_frames / 2;
-    if (settings.max_lag >= settings.run_frames) {
-      throw kin::UsageError("--max-lag " + std::to_string(settings.max_lag) + " is not shorter than the run (" +
-                            std::to_string(settings.run_frames) + " frames)");
-    }
+    settings.max_lag = run.max_lag, settings.run_frames = run.frames, settings.blocks = time.blocks;
     settings.first_origin_only = origin == "first";
-    settings.blocks = blocks;
     settings.fit_from = fit_from;
-    settings.shard_k = origins.k, settings.shard_n = origins.n;
-    settings.dt = dt;
+    settings.shard_k = run.origins.k, settings.shard_n = run.origins.n;
+    settings.dt = time.dt;
     kin::MsdStatistic msd(settings);
     kin::Frame frame;
-    while (source.next(frame)) {
-      kin::tools::in_context_of(source.where(), [&] { msd.add(frame, source.identity(), source.file_index()); });
+    while (run.source.next(frame)) {
+      kin::tools::in_context_of(run.source.where(),
+                                [&] { msd.add(frame, run.source.identity(), run.source.file_index()); });
     }
     for (const auto& note : msd.notes()) kin::tools::info(note);
     kin::tools::write_statistic(msd, "kin-msd", kin::tools::inputs_text(input.paths));

@@ -8,6 +8,7 @@
 #include "kin/statistics/msd.hpp"
 #include "kin/statistics/pdf.hpp"
 #include "kin/statistics/rev.hpp"
+#include "kin/statistics/vacf.hpp"
 #include "kin/statistics/zones.hpp"
 
 namespace kin {
@@ -24,7 +25,8 @@ struct Registry {
   // libkin's statistics, one row each: a new one in libkin is its file and a row here.
   std::vector<StatisticKind> kinds{kind_of<PdfStatistic>("kin-pdf"), kind_of<RevStatistic>("kin-rev"),
                                    kind_of<CorrelationStatistic>("kin-corr"), kind_of<ZonesStatistic>("kin-zones"),
-                                   kind_of<MsdStatistic>("kin-msd")};
+                                   kind_of<MsdStatistic>("kin-msd"),
+                                   kind_of<VacfStatistic>("kin-vacf")};
 };
 
 Registry& registry() {

@@ -108,7 +108,7 @@ expect_status 2 "$TOOLS/kin-merge" p1.tsv ./p1.tsv
 expect_stderr "kin-merge: error: p1.tsv and ./p1.tsv are the same file: its frames would count twice"
 "$TOOLS/kin-fit" -q -x W -y sigma rev.tsv > fit.tsv
 expect_status 1 "$TOOLS/kin-merge" fit.tsv
-expect_stderr "kin-merge: error: fit.tsv: a kin-fit table: kin-merge adds the tables of statistics (kin-pdf (pdf), kin-rev (rev), kin-corr (correlation), kin-zones (zones), kin-msd (msd))"
+expect_stderr "kin-merge: error: fit.tsv: a kin-fit table: kin-merge adds the tables of statistics (kin-pdf (pdf), kin-rev (rev), kin-corr (correlation), kin-zones (zones), kin-msd (msd), kin-vacf (vacf))"
 : > empty.tsv
 expect_status 1 "$TOOLS/kin-merge" empty.tsv p1.tsv
 expect_stderr "kin-merge: error: empty.tsv: empty input"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# kin-msd on a DEM run: parts of the origins (--shard K/N) merge into the unsplit table; the
-# first origin alone; frames it cannot follow are refused in one line.
+# kin-msd and kin-vacf on a DEM run: parts of the origins (--shard K/N) merge into the unsplit
+# table; the first origin alone; C(0) = 1; frames they cannot follow are refused in one line.
 TOOLS=$1
 source "$(dirname "$0")/lib.sh"
 same=$(cd "$(dirname "$0")" && pwd)/same_table.py
@@ -19,6 +19,14 @@ for n in 2 3 7; do
   python3 "$same" all.tsv merged.tsv > diff.txt && pass || fail "$n parts: $(cat diff.txt)"
   rm -f p*.tsv
 done
+# kin-vacf: C = 1 at lag 0, and its parts merge too.
+"$TOOLS/kin-nonaffine" -q run.xyz > na.xyz
+expect_status 0 "$TOOLS/kin-vacf" -q --max-lag 4 --blocks 2 na.xyz
+cp "$work/out" vacf.tsv
+[ "$("$TOOLS/kin-table" vacf.tsv -c C_dvx,C_dvy -w lag=0)" = $'1\t1' ] && pass || fail "C(0): $(head -20 vacf.tsv)"
+for k in 1 2 3; do "$TOOLS/kin-vacf" -q --max-lag 4 --blocks 2 --shard "$k/3" na.xyz > "v$k.tsv"; done
+"$TOOLS/kin-merge" v1.tsv v2.tsv v3.tsv > vmerged.tsv && python3 "$same" vacf.tsv vmerged.tsv > diff.txt && pass ||
+  fail "kin-vacf parts: $(cat diff.txt)"
 # The same part twice is refused (its origins are in both).
 "$TOOLS/kin-msd" -q --max-lag 5 --blocks 2 --shard 1/2 run.xyz > p1.tsv
 cp p1.tsv copy.tsv
