@@ -79,10 +79,11 @@ endforeach()
 # Interoperability with other programs' files; skipped (77) where the program is absent.
 add_test(NAME interop.lammps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/lammps_test.sh ${KIN_TOOLS_DIR})
 add_test(NAME interop.lammps3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/lammps3d_test.sh ${KIN_TOOLS_DIR})
+add_test(NAME interop.lammps_msd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/lammps_msd_test.sh ${KIN_TOOLS_DIR})
 foreach(script ase_test h5md_readers_test vtk_files_test mdanalysis_msd_test)
   add_test(NAME interop.${script} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/interop/${script}.py ${KIN_TOOLS_DIR})
 endforeach()
-set_tests_properties(interop.lammps interop.lammps3d interop.ase_test interop.h5md_readers_test interop.vtk_files_test PROPERTIES LABELS interop SKIP_RETURN_CODE 77)
+set_tests_properties(interop.lammps interop.lammps3d interop.lammps_msd interop.ase_test interop.h5md_readers_test interop.vtk_files_test interop.mdanalysis_msd_test PROPERTIES LABELS interop SKIP_RETURN_CODE 77)
 
 # examples/cluster for real: a one-node Slurm cluster (as root) and GNU parallel; skipped (77)
 # where they cannot run.
