@@ -23,10 +23,9 @@ StatisticKind kind_of(std::string tool) {
 struct Registry {
   std::mutex lock;
   // libkin's statistics, one row each: a new one in libkin is its file and a row here.
-  std::vector<StatisticKind> kinds{kind_of<PdfStatistic>("kin-pdf"), kind_of<RevStatistic>("kin-rev"),
+  std::vector<StatisticKind> kinds{kind_of<PdfStatistic>("kin-pdf"),          kind_of<RevStatistic>("kin-rev"),
                                    kind_of<CorrelationStatistic>("kin-corr"), kind_of<ZonesStatistic>("kin-zones"),
-                                   kind_of<MsdStatistic>("kin-msd"),
-                                   kind_of<VacfStatistic>("kin-vacf")};
+                                   kind_of<MsdStatistic>("kin-msd"),          kind_of<VacfStatistic>("kin-vacf")};
 };
 
 Registry& registry() {

@@ -8,6 +8,7 @@
 #include "kin/block_average.hpp"
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
+#include "lags.hpp"
 
 namespace kin {
 
@@ -21,15 +22,7 @@ std::string block_column(const char* what, int block) { return std::string(what)
 }  // namespace
 
 MsdStatistic::MsdStatistic(MsdSettings settings) : settings_(settings), tracker_({.dt = settings.dt}) {
-  if (settings_.max_lag < 1) throw UsageError("--max-lag must be at least 1 frame");
-  if (settings_.blocks < 1) throw UsageError("--blocks must be at least 1");
-  if (settings_.run_frames <= settings_.max_lag) {
-    throw UsageError("a lag of " + std::to_string(settings_.max_lag) + " frames needs a run longer than that (it has " +
-                     std::to_string(settings_.run_frames) + " frames)");
-  }
-  if (settings_.shard_n < 1 || settings_.shard_k < 1 || settings_.shard_k > settings_.shard_n) {
-    throw UsageError("the origins' shard must be K/N with 1 <= K <= N");
-  }
+  check_lag_settings(settings_.max_lag, settings_.run_frames, settings_.blocks, settings_.shard_k, settings_.shard_n);
   if (!(settings_.fit_from >= 0.0 && settings_.fit_from < 1.0)) throw UsageError("the fit must start below max_lag");
   reset();
 }
@@ -43,11 +36,7 @@ void MsdStatistic::reset() {
 }
 
 int MsdStatistic::block_of(std::int64_t origin) const {
-  // As --shard-by block splits frames: block b holds origins [n b / B, n (b + 1) / B) of the
-  // run's n frames (the last ones, with fewer lags after them, in the last block).
-  const std::int64_t n = settings_.run_frames;
-  int b = static_cast<int>(origin * settings_.blocks / n);
-  return std::min(b, settings_.blocks - 1);
+  return origin_block(origin, settings_.blocks, settings_.run_frames);
 }
 
 void MsdStatistic::add(const Frame& frame) { add(frame, "frames", frames_); }
@@ -55,19 +44,8 @@ void MsdStatistic::add(const Frame& frame) { add(frame, "frames", frames_); }
 void MsdStatistic::add(const Frame& frame, const std::string& source, std::int64_t index) {
   tracker_.add(frame);
   const std::int64_t k = frames_++;
-  if (k == 0) {
-    dim_ = frame.dim;
-    first_time_ = tracker_.time();
-  } else if (k == 1) {
-    dt_ = tracker_.time() - first_time_;
-  } else {
-    const double expected = first_time_ + static_cast<double>(k) * dt_;
-    if (std::abs(tracker_.time() - expected) > 1e-9 * std::max(std::abs(expected), dt_)) {
-      throw Error("the frames are not evenly spaced in time: frame " + std::to_string(k) + " is at " +
-                  format_number(tracker_.time()) + ", " + format_number(expected) + " expected (dt " +
-                  format_number(dt_) + " from the first two)");
-    }
-  }
+  if (k == 0) dim_ = frame.dim;
+  check_even_time(k, tracker_.time(), first_time_, dt_);
   const bool mine = k % settings_.shard_n == settings_.shard_k - 1 && (!settings_.first_origin_only || k == 0);
   if (mine) {
     std::optional<PartRecord> part = this->part() ? this->part() : std::optional<PartRecord>(PartRecord{});

@@ -8,6 +8,7 @@
 #include "kin/block_average.hpp"
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
+#include "lags.hpp"
 
 namespace kin {
 
@@ -21,15 +22,7 @@ std::string block_column(const std::string& what, int block) { return what + "_b
 
 VacfStatistic::VacfStatistic(VacfSettings settings) : settings_(std::move(settings)) {
   if (settings_.columns.empty()) throw UsageError("give the columns to correlate");
-  if (settings_.max_lag < 1) throw UsageError("--max-lag must be at least 1 frame");
-  if (settings_.blocks < 1) throw UsageError("--blocks must be at least 1");
-  if (settings_.run_frames <= settings_.max_lag) {
-    throw UsageError("a lag of " + std::to_string(settings_.max_lag) + " frames needs a run longer than that (it has " +
-                     std::to_string(settings_.run_frames) + " frames)");
-  }
-  if (settings_.shard_n < 1 || settings_.shard_k < 1 || settings_.shard_k > settings_.shard_n) {
-    throw UsageError("the origins' shard must be K/N with 1 <= K <= N");
-  }
+  check_lag_settings(settings_.max_lag, settings_.run_frames, settings_.blocks, settings_.shard_k, settings_.shard_n);
   reset();
 }
 
@@ -46,7 +39,7 @@ void VacfStatistic::reset() {
 }
 
 int VacfStatistic::block_of(std::int64_t origin) const {
-  return std::min(static_cast<int>(origin * settings_.blocks / settings_.run_frames), settings_.blocks - 1);
+  return origin_block(origin, settings_.blocks, settings_.run_frames);
 }
 
 void VacfStatistic::add(const Frame& frame) { add(frame, "frames", frames_); }
@@ -68,18 +61,8 @@ void VacfStatistic::add(const Frame& frame, const std::string& source, std::int6
     for (std::size_t i = 0; i < ids_.size(); ++i) {
       if (!index_.emplace(ids_[i], i).second) throw Error("id " + std::to_string(ids_[i]) + " is in the frame twice");
     }
-    first_time_ = t;
-  } else if (k == 1) {
-    dt_ = t - first_time_;
-    if (!(dt_ > 0.0)) throw Error("the frame's time is not after the first frame's");
-  } else {
-    const double expected = first_time_ + static_cast<double>(k) * dt_;
-    if (std::abs(t - expected) > 1e-9 * std::max(std::abs(expected), dt_)) {
-      throw Error("the frames are not evenly spaced in time: frame " + std::to_string(k) + " is at " +
-                  format_number(t) + ", " + format_number(expected) + " expected (dt " + format_number(dt_) +
-                  " from the first two)");
-    }
   }
+  check_even_time(k, t, first_time_, dt_);
   ++frames_;
   Held now{k, std::vector<std::vector<double>>(settings_.columns.size(), std::vector<double>(ids_.size(), kNaN))};
   std::vector<double> converted;
