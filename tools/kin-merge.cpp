@@ -108,8 +108,9 @@ void merge_folders(const std::vector<std::string>& folders, const std::string& i
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Add up tables of kin-pdf, kin-rev, kin-corr (C along y or --map) or kin-zones (--report) made on parts "
-      "of the same frames (--shard K/N, --frames, or separate runs) into the table of all of them: the same "
+      "Add up tables of a statistic (kin-pdf, kin-rev, kin-corr along y or --map, kin-zones --report, kin-msd, "
+      "kin-vacf, and kin-stats' tables of them) made on parts of the same frames (--shard K/N, --frames, or "
+      "separate runs; for kin-msd and kin-vacf, parts of the time origins) into the table of all of them: the same "
       "table the tool writes reading every frame at once, but for '# inputs='. Counts and histograms merge "
       "exactly, sums and the numbers derived from them to round-off (1e-12 relative), in any order and "
       "grouping (a merged table merges again). Tables of other tools or other settings (columns, bins, "

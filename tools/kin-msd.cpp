@@ -10,7 +10,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Mean-square nonaffine displacement per component and lag: grains followed by id through periodic and "
       "Lees-Edwards images, the affine shear flow taken off each step (the trapezoid integral of gdot (y - y_c) "
-      "dt, gdot the frames' shear rate) and the height's rescaling about the centre (constant-pressure runs). "
+      "dt, gdot from --gdot or the frames' Lees-Edwards shear rate) and the height's rescaling about the centre "
+      "(constant-pressure runs). "
       "Rows: lag (frames), tau, msd_x, msd_y (msd_z), the non-Gaussian alpha2 per component, the origins and "
       "grain pairs, and the exact sums per block of origins; the header: D_x, D_y (D_z), half the least-squares "
       "slope of msd over the lags from --fit-from of --max-lag on, with errors from --blocks blocks of origins. "
@@ -20,11 +21,13 @@ int main(int argc, char** argv) {
       "kin-msd"};
   kin::tools::FrameInput input;
   kin::tools::TimeOptions time;
+  kin::tools::ShearRateOption gdot;
   kin::tools::Verbosity verbosity;
   std::string origin = "all";
   double fit_from = 0.5;
   kin::tools::add_frame_input(app, input);
   kin::tools::add_time_options(app, time);
+  kin::tools::add_shear_rate_option(app, gdot);
   app.add_option("--origin", origin, "Time origins: all, or first (every lag from the first frame)")
       ->capture_default_str()
       ->check(CLI::IsMember({"all", "first"}));
@@ -45,8 +48,12 @@ int main(int argc, char** argv) {
     kin::MsdStatistic msd(settings);
     kin::Frame frame;
     while (run.source.next(frame)) {
-      kin::tools::in_context_of(run.source.where(),
-                                [&] { msd.add(frame, run.source.identity(), run.source.file_index()); });
+      kin::tools::in_context_of(run.source.where(), [&] {
+        // A tilted box with no shear rate (a LAMMPS dump) is refused: its
+        // affine motion would count as nonaffine.
+        kin::tools::resolve_shear_rate(frame, gdot, false);
+        msd.add(frame, run.source.identity(), run.source.file_index());
+      });
     }
     for (const auto& note : msd.notes()) kin::tools::info(note);
     kin::tools::write_statistic(msd, "kin-msd", kin::tools::inputs_text(input.paths));

@@ -50,9 +50,17 @@ GrainTracker::GrainTracker(Options options) : options_(options) {}
 
 void GrainTracker::add(const Frame& frame) {
   if (!frame.has("id")) throw Error("the frame has no id column: grains are followed by id");
+  // The affine part is kin's shear (flow x, gradient y): a box sheared otherwise is refused.
+  frame.box.require_xy_shear();
   const auto id = frame.integer("id");
   const auto x = frame.real("x"), y = frame.real("y");
   const auto z = frame.dim == 3 ? frame.real("z") : std::span<const double>();
+  for (std::size_t k = 0; k < id.size(); ++k) {
+    // (A NaN would make every later step of the grain NaN, and its image count undefined.)
+    if (!std::isfinite(x[k]) || !std::isfinite(y[k]) || (frame.dim == 3 && !std::isfinite(z[k]))) {
+      throw Error("grain " + std::to_string(id[k]) + " has a position that is not finite");
+    }
+  }
   double t = frame.time;
   if (std::isnan(t)) {
     if (!options_.dt) throw Error("the frame carries no time: give the time between frames (--dt)");

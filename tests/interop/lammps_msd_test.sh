@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # kin-msd --origin first against LAMMPS's compute msd on the same run (msd.lmp: a sheared
 # granular box past two box flips, dumped in full precision): the y component at every dumped
-# step to 1e-9 relative. LAMMPS's fix ave/time file is read as a table (kin-table).
+# step to 1e-9 relative (the dump carries no shear rate: --gdot gives fix deform's erate).
+# LAMMPS's fix ave/time file is read as a table (kin-table).
 TOOLS=$1
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../tools/lib.sh"
@@ -11,7 +12,7 @@ if ! command -v lmp > /dev/null; then
 fi
 cd "$work"
 expect_status 0 lmp -in "$here/msd.lmp" -var out run.dump -var msd msd.txt -log none -screen none
-expect_status 0 "$TOOLS/kin-msd" -q --origin first --max-lag 30 --blocks 1 run.dump
+expect_status 0 "$TOOLS/kin-msd" -q --gdot 0.5 --origin first --max-lag 30 --blocks 1 run.dump
 "$TOOLS/kin-table" "$work/out" -c lag,msd_y > kin.txt
 # LAMMPS's rows after step 0, step 100 k for lag k.
 "$TOOLS/kin-table" msd.txt -c TimeStep,'c_msd[2]' | tail -n +2 > lammps.txt

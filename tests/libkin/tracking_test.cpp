@@ -178,6 +178,14 @@ TEST(GrainTracker, FramesItCannotFollowAreRefusedNamingWhy) {
   Frame no_time = frame_at(0.0, box, at);
   no_time.time = std::nan("");
   EXPECT_THROW(GrainTracker().add(no_time), Error);
+  Frame not_finite = frame_at(1.0, box, at);
+  not_finite.real("y")[0] = std::nan("");
+  EXPECT_THROW(tracker.add(not_finite), Error);
+  Frame sheared_in_yz = frame_at(1.0, box, at);
+  sheared_in_yz.dim = 3;
+  sheared_in_yz.add_real("z");
+  sheared_in_yz.box.yz = 1.0;
+  EXPECT_THROW(GrainTracker().add(sheared_in_yz), Error);
   GrainTracker with_dt({.dt = 0.5});
   with_dt.add(no_time);
   EXPECT_EQ(with_dt.frames(), 1);

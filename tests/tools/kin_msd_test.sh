@@ -35,6 +35,15 @@ expect_status 1 "$TOOLS/kin-merge" p1.tsv copy.tsv
 expect_status 0 "$TOOLS/kin-msd" -q --max-lag 10 --origin first --blocks 1 run.xyz
 [ "$("$TOOLS/kin-table" "$work/out" -c origins | sort -u)" = 1 ] && pass || fail "--origin first: $(cat "$work/out")"
 
+# A LAMMPS dump of the run carries no shear rate: its tilted box is refused (the affine motion
+# would count as nonaffine), and with --gdot it gives the run's table.
+"$TOOLS/kin-convert" -q run.xyz run.dump
+expect_status 1 "$TOOLS/kin-msd" -q --max-lag 5 --blocks 2 run.dump
+grep -q "give --gdot" "$work/err" && pass || fail "tilted dump without a rate: $(cat "$work/err")"
+expect_status 0 "$TOOLS/kin-msd" -q --max-lag 5 --blocks 2 --gdot 0.1 run.dump
+grep -v '^# part=' all.tsv > all_frames.tsv && grep -v '^# part=' "$work/out" > dump_frames.tsv  # (other files)
+python3 "$same" all_frames.tsv dump_frames.tsv > diff.txt && pass || fail "--gdot on the dump: $(cat diff.txt)"
+
 # What it cannot follow.
 "$TOOLS/kin-convert" -q --columns x,y,vx,vy run.xyz noids.xyz
 expect_status 1 "$TOOLS/kin-msd" -q --max-lag 2 noids.xyz

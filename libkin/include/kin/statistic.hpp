@@ -56,6 +56,11 @@ class Statistic {
   }
   // Adds other's part record to this one's; throws when a frame is in both.
   void merge_part(const Statistic& other);
+  // The part record, made empty if there is none, for a statistic that records its frames itself.
+  PartRecord& own_part() {
+    if (!part_) part_.emplace();
+    return *part_;
+  }
   // The part record as "# part=" (when there is one); read back by read_part.
   void write_part(Table& table) const;
   void read_part(const Table& table);

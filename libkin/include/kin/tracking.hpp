@@ -34,8 +34,10 @@ class GrainTracker {
 
   // The next frame in time: the first is the reference, whose ids are the grains followed.
   // Throws kin::Error for a frame without ids, with ids twice, with no id in common with the
-  // reference, not later in time than the last, of another dimension, or whose box changed an
-  // edge's length other than the height.
+  // reference, not later in time than the last, of another dimension, with a position that is
+  // not finite, sheared other than in xy (Box::require_xy_shear), or whose box changed an edge's
+  // length other than the height. A tilted box without a shear rate is a static cell: set the
+  // rate on the box first (kin::resolve_shear_rate) when it is a sheared run's.
   void add(const Frame& frame);
   std::int64_t frames() const { return frames_; }
 

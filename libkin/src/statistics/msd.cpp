@@ -47,11 +47,7 @@ void MsdStatistic::add(const Frame& frame, const std::string& source, std::int64
   if (k == 0) dim_ = frame.dim;
   check_even_time(k, tracker_.time(), first_time_, dt_);
   const bool mine = k % settings_.shard_n == settings_.shard_k - 1 && (!settings_.first_origin_only || k == 0);
-  if (mine) {
-    std::optional<PartRecord> part = this->part() ? this->part() : std::optional<PartRecord>(PartRecord{});
-    part->add(source, index);
-    set_part(std::move(part));
-  }
+  if (mine) own_part().add(source, index);
   window_.push_back({k, tracker_.positions(), tracker_.present()});
   if (static_cast<std::int64_t>(window_.size()) > settings_.max_lag + 1) window_.pop_front();
   const Held& now = window_.back();

@@ -78,9 +78,7 @@ void VacfStatistic::add(const Frame& frame, const std::string& source, std::int6
   }
   if (common == 0) throw Error("the frame has no id in common with the first frame");
   if (k % settings_.shard_n == settings_.shard_k - 1) {
-    std::optional<PartRecord> part = this->part() ? this->part() : std::optional<PartRecord>(PartRecord{});
-    part->add(source, index);
-    set_part(std::move(part));
+    own_part().add(source, index);
   }
   window_.push_back(std::move(now));
   if (static_cast<std::int64_t>(window_.size()) > settings_.max_lag + 1) window_.pop_front();
