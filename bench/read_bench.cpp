@@ -34,6 +34,29 @@ void skip_file(benchmark::State& state, const std::string& path) {
   state.SetBytesProcessed(state.iterations() * bytes);
 }
 
+// Lays out every frame of the file as text in memory (Writer::encode, the writers' own path
+// without the file), reporting bytes of text made per second.
+void encode_file(benchmark::State& state, const std::string& path, kin::formats::Format format) {
+  std::vector<kin::Frame> frames;
+  {
+    auto reader = kin::formats::open_reader(path);
+    kin::Frame frame;
+    while (reader->next(frame)) frames.push_back(frame);
+  }
+  const std::string sink = "/dev/null";
+  auto writer = kin::formats::open_writer(sink, format);
+  std::string text;
+  std::int64_t bytes = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      writer->encode(frames[k], static_cast<std::int64_t>(k), text);
+      bytes += static_cast<std::int64_t>(text.size());
+    }
+    benchmark::DoNotOptimize(text.data());
+  }
+  state.SetBytesProcessed(bytes);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -47,6 +70,12 @@ int main(int argc, char** argv) {
     const std::string name = std::filesystem::path(a).filename().string();
     benchmark::RegisterBenchmark(("read/" + name).c_str(), read_file, a)->Unit(benchmark::kMillisecond)->UseRealTime();
     benchmark::RegisterBenchmark(("skip/" + name).c_str(), skip_file, a)->Unit(benchmark::kMillisecond)->UseRealTime();
+    for (const auto& [to, format] : {std::pair{"extxyz", kin::formats::Format::ExtXyz},
+                                     std::pair{"dump", kin::formats::Format::LammpsDump}}) {
+      benchmark::RegisterBenchmark(("encode-" + std::string(to) + "/" + name).c_str(), encode_file, a, format)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
   }
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());

@@ -161,5 +161,54 @@ TEST(NumberFormat, FastPathAgreesWithFromCharsBitForBit) {
   }
 }
 
+// Decimals of 16 to 19 digits next to the midpoint between two doubles: the hardest cases
+// for a conversion that rounds twice (to 64 bits, then to 53), and where the shortest text
+// of full-precision output lives (17 digits, past the 2^53 of the double fast path).
+TEST(NumberFormat, DecimalsNextToMidpointsRoundLikeFromChars) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> decade(-30.0, 30.0);
+  int checked = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double d = std::pow(10.0, decade(rng)) * (1.0 + static_cast<double>(rng() % 1000) / 1000.0);
+    const long double midpoint =
+        (static_cast<long double>(d) + static_cast<long double>(std::nextafter(d, HUGE_VAL))) / 2;  // exact
+    char buf[64];
+    const int precision = 15 + static_cast<int>(rng() % 4);  // 16..19 significant digits
+    std::snprintf(buf, sizeof buf, "%.*Le", precision, midpoint);
+    std::string s = buf;
+    // Also the neighbours in the last digit, on either side of the midpoint.
+    const std::size_t e = s.find('e');
+    for (int step : {0, -1, 1}) {
+      std::string t = s;
+      char& last = t[e - 1];
+      if ((step < 0 && last == '0') || (step > 0 && last == '9')) continue;
+      last = static_cast<char>(last + step);
+      double got = 0.0;
+      ASSERT_TRUE(parse_real(t.data(), t.data() + t.size(), got)) << t;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(*reference(t))) << t;
+      ++checked;
+    }
+  }
+  // Midpoints that are integers, written in full (ties go to the even double).
+  for (const char* t : {"9007199254740993", "9007199254740995", "18014398509481986", "4611686018427388416",
+                        "90071992547409930e-1", "0.9007199254740993e16", "9223372036854775807", "9999999999999999999"}) {
+    double got = 0.0;
+    ASSERT_TRUE(parse_real(t, t + std::strlen(t), got)) << t;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(*reference(t))) << t;
+  }
+  EXPECT_GT(checked, 500000);
+}
+
+// Leading zeros are not significant digits: "0.000" and 17 digits is still a short decimal,
+// and a mantissa of 19 digits after them is read exactly.
+TEST(NumberFormat, LeadingZerosDoNotCountAsDigits) {
+  for (const char* t : {"0.0007913390028361302", "-0.0001234567890123456789", "000000000000000000001.5",
+                        "0.00000000000000000000000000001", "-0.0", "00000000000000000000000"}) {
+    double got = 0.0;
+    ASSERT_TRUE(parse_real(t, t + std::strlen(t), got)) << t;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(*reference(t))) << t;
+  }
+}
+
 }  // namespace
 }  // namespace kin
