@@ -70,8 +70,8 @@ int main(int argc, char** argv) {
     const std::string name = std::filesystem::path(a).filename().string();
     benchmark::RegisterBenchmark(("read/" + name).c_str(), read_file, a)->Unit(benchmark::kMillisecond)->UseRealTime();
     benchmark::RegisterBenchmark(("skip/" + name).c_str(), skip_file, a)->Unit(benchmark::kMillisecond)->UseRealTime();
-    for (const auto& [to, format] : {std::pair{"extxyz", kin::formats::Format::ExtXyz},
-                                     std::pair{"dump", kin::formats::Format::LammpsDump}}) {
+    for (const auto& [to, format] :
+         {std::pair{"extxyz", kin::formats::Format::ExtXyz}, std::pair{"dump", kin::formats::Format::LammpsDump}}) {
       benchmark::RegisterBenchmark(("encode-" + std::string(to) + "/" + name).c_str(), encode_file, a, format)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();

@@ -190,8 +190,9 @@ TEST(NumberFormat, DecimalsNextToMidpointsRoundLikeFromChars) {
     }
   }
   // Midpoints that are integers, written in full (ties go to the even double).
-  for (const char* t : {"9007199254740993", "9007199254740995", "18014398509481986", "4611686018427388416",
-                        "90071992547409930e-1", "0.9007199254740993e16", "9223372036854775807", "9999999999999999999"}) {
+  for (const char* t :
+       {"9007199254740993", "9007199254740995", "18014398509481986", "4611686018427388416", "90071992547409930e-1",
+        "0.9007199254740993e16", "9223372036854775807", "9999999999999999999"}) {
     double got = 0.0;
     ASSERT_TRUE(parse_real(t, t + std::strlen(t), got)) << t;
     ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(*reference(t))) << t;

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "kin/decimal_field.hpp"
+
 namespace kin {
 
 // Appends the shortest text that reads back to the same double ("inf", "-inf" too; every NaN
@@ -23,11 +25,8 @@ std::string format_number(double v);
 // std::from_chars, so the result is always the correctly rounded double.
 bool parse_real(const char* first, const char* last, double& v);
 
-// Parses the whitespace-delimited field that starts at p (no leading blanks) and ends at a
-// space, a tab or last, in one pass; returns the end of the field, or nullptr when the field
-// is not a number. Same result as parse_real on the field.
-const char* parse_real_field(const char* p, const char* last, double& v);
-const char* parse_int_field(const char* p, const char* last, std::int64_t& v);
+// parse_real_field(p, last, v) and parse_int_field(p, last, v), the one-pass parses of a
+// field in a row: kin/decimal_field.hpp.
 
 // Whole-token parses: nullopt unless every character of s is consumed.
 std::optional<double> parse_double(std::string_view s);
