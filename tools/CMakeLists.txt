@@ -1,4 +1,4 @@
-add_library(kin_tools_common STATIC common/cli.cpp common/filter.cpp common/frame_loop.cpp common/input_options.cpp common/physics_options.cpp common/outputs.cpp common/units.cpp common/statistics.cpp common/statistic_options.cpp common/time_options.cpp
+add_library(kin_tools_common STATIC common/cli.cpp common/filter.cpp common/pipe_waiting.cpp common/frame_loop.cpp common/input_options.cpp common/physics_options.cpp common/outputs.cpp common/units.cpp common/statistics.cpp common/statistic_options.cpp common/time_options.cpp
 )
 target_include_directories(kin_tools_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kin_tools_common PUBLIC kin::kin kin::formats CLI11::CLI11 PRIVATE OpenMP::OpenMP_CXX)

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "kin/error.hpp"
+#include "pipe_buffer.hpp"
 
 namespace kin::formats {
 
@@ -20,6 +21,7 @@ bool ends_with(std::string_view s, std::string_view suffix) {
 
 FdSink::FdSink(const AtomicFile& file, std::string name) : name_(std::move(name)) {
   fd_ = file.open_for_writing();
+  widen_pipe(fd_);
   owned_ = file.descriptor() < 0;
   buf_.reserve(kFlushAt + (1 << 16));
 }

@@ -8,12 +8,14 @@
 #include <cstring>
 
 #include "kin/error.hpp"
+#include "pipe_buffer.hpp"
 
 namespace kin::formats {
 
 FdSource::FdSource(const std::string& path) : name_(path) {
   if (path == "-") {
     fd_ = 0;
+    widen_pipe(fd_);
     return;
   }
   fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);

@@ -45,4 +45,37 @@ if command -v script > /dev/null; then
   script -qec "$TOOLS/kin-nonaffine -q --to kin $work/run.xyz" /dev/null > tty2.txt 2>&1
   grep -q "stdout is a terminal" tty2.txt && pass || fail "kin-nonaffine --to kin to a terminal: $(head -c 300 tty2.txt)"
 fi
+# A stage of a pipeline runs with OpenMP's idle threads waiting passively (tools/common/
+# pipe_waiting.cpp), unless the user chose a policy; a tool reading a file does not start again.
+# Seen in the environment of the tool while it waits for its input on a FIFO.
+policy_of() {  # policy_of FIFO CMD...: the OMP_WAIT_POLICY the command runs with, reading FIFO
+  local fifo=$1; shift
+  "$@" > /dev/null 2>&1 &
+  local pid=$! seen="" k
+  exec 3> "$fifo"
+  for k in $(seq 50); do
+    seen=$(tr '\0' '\n' < /proc/$pid/environ 2> /dev/null | grep '^OMP_WAIT_POLICY=' || true)
+    [ -n "$seen" ] && break
+    sleep 0.1
+  done
+  cat g.kinf >&3
+  exec 3>&-
+  wait $pid
+  echo "${seen:-unset}"
+}
+mkfifo fifo
+[ "$(policy_of fifo sh -c "exec '$TOOLS/kin-pdf' -q -c eps_s < fifo")" = OMP_WAIT_POLICY=passive ] && pass ||
+  fail "a tool reading a pipe does not wait passively"
+[ "$(OMP_WAIT_POLICY=active policy_of fifo sh -c "exec '$TOOLS/kin-pdf' -q -c eps_s < fifo")" = OMP_WAIT_POLICY=active ] &&
+  pass || fail "the user's OMP_WAIT_POLICY was not kept"
+[ "$(policy_of fifo sh -c "exec '$TOOLS/kin-pdf' -q -c eps_s fifo < /dev/null > out.tsv")" = unset ] && pass ||
+  fail "a tool without a pipe on stdin or stdout started again"
+# The pipe out of a tool holds 1 MB (formats/src/pipe_buffer.hpp), seen from its reading end once
+# the first byte has come (F_GETPIPE_SZ is 1032).
+size=$("$TOOLS/kin-convert" -q --to kin run.xyz - | /usr/bin/python3 -c '
+import fcntl, sys
+sys.stdin.buffer.read(1)
+print(fcntl.fcntl(sys.stdin.fileno(), 1032))
+sys.stdin.buffer.read()')
+[ "$size" -ge 1048576 ] 2> /dev/null && pass || fail "the pipe holds $size bytes"
 finish

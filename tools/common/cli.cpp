@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "common/pipe_waiting.hpp"
 #include "kin/error.hpp"
 #include "kin/formats/format.hpp"
 #include "kin/number_format.hpp"
@@ -31,6 +32,7 @@ void info(const std::string& message) {
 void error(const std::string& message) { std::cerr << g_tool << ": error: " << message << '\n'; }
 
 int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  wait_passively_in_pipelines(argv);
   g_tool = app.get_name();
   try {
     app.parse(argc, argv);
