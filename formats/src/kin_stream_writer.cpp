@@ -38,7 +38,24 @@ void seal(std::string& out, std::string_view tag, std::size_t start) {
   put_value<std::uint32_t>(out, crc);
 }
 
+// The record's size, so that it is laid out in one allocation (no copies through a doubling
+// buffer, each page faulted in once).
+std::size_t record_bytes(const Frame& f) {
+  std::size_t bytes = kin_stream::kRecordHead + 256 + 4;  // head, the fixed fields, the checksum
+  for (const auto& [key, value] : f.meta.entries()) bytes += 8 + key.size() + value.size();
+  for (const Column& c : f.columns()) {
+    bytes += 5 + c.name.size();
+    if (const auto* text = std::get_if<std::vector<std::string>>(&c.data)) {
+      for (const auto& s : *text) bytes += 4 + s.size();
+    } else {
+      bytes += 8 * f.size();
+    }
+  }
+  return bytes;
+}
+
 void encode_frame(const Frame& f, std::string& out) {
+  out.reserve(out.size() + record_bytes(f));
   const std::size_t start = out.size();
   out.append(kin_stream::kRecordHead, '\0');
   put_value<std::int64_t>(out, f.step);

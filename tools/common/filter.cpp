@@ -144,7 +144,7 @@ PartRecord filter_frames(const CLI::App& app, const FrameInput& input, const Fra
   auto writer = formats::open_writer(output.path, *format);
   const int threads = filter_threads();
   if (threads > 1 && frame.size() < kSmallFrame) {
-    pipeline_frames(source, frame, *writer, fn, 4 * static_cast<std::size_t>(threads));
+    pipeline_frames(source, frame, *writer, fn, 2 * static_cast<std::size_t>(threads));
   } else {
     do {
       in_context_of(source.where(), [&] { fn(frame); });
