@@ -144,6 +144,9 @@ PartRecord filter_frames(const CLI::App& app, const FrameInput& input, const Fra
   auto writer = formats::open_writer(output.path, *format);
   const int threads = filter_threads();
   if (threads > 1 && frame.size() < kSmallFrame) {
+    // Two frames a thread in flight: each holds its frame and its text (4 MB at 10^4 grains),
+    // first touched as it is filled; four a thread ran no faster and faulted in a third more
+    // pages (kin-gradient, 10^4 grains x 20 frames: 0.171 -> 0.157 s with two).
     pipeline_frames(source, frame, *writer, fn, 2 * static_cast<std::size_t>(threads));
   } else {
     do {
