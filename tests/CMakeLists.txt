@@ -62,7 +62,8 @@ kin_unit_test(formats_tests
   formats/kin_stream_test.cpp
   formats/column_selection_test.cpp
   formats/mercury_test.cpp
-  formats/table_test.cpp)
+  formats/table_test.cpp
+  formats/vtk_box_files_test.cpp)
 
 # End-to-end tests of the tools: shell scripts given the build's tool folder, and pipelines
 # checked against the library.

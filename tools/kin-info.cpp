@@ -8,6 +8,7 @@
 #include "common/frames.hpp"
 #include "kin/error.hpp"
 #include "kin/formats/format.hpp"
+#include "kin/formats/series.hpp"
 #include "kin/number_format.hpp"
 
 namespace {
@@ -87,6 +88,16 @@ int main(int argc, char** argv) {
   kin::tools::declare_stdout(app);
   return kin::tools::run(app, argc, argv, [&] {
     kin::tools::check_outputs(inputs);
+    // A glob names LIGGGHTS's box files beside the data ('post/dump*'): they are the data's
+    // boxes, described with it.
+    std::size_t boxes = 0;
+    inputs = kin::formats::without_box_files(inputs, boxes);
+    if (boxes > 0) {
+      kin::tools::info(std::to_string(boxes) +
+                       " of the inputs (*boundingBox*) are the boxes of the VTK files beside them: described with "
+                       "them");
+    }
+    kin::formats::check_box_files_consistent(inputs);
     int status = 0, described = 0;
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       if (kin::tools::stdin_is_terminal_input(inputs[i])) {

@@ -29,8 +29,6 @@ std::unique_ptr<LineReader> open_text_lines(const std::string& path);
 std::unique_ptr<LineReader> open_text_lines_from_memory(std::string bytes, const std::string& name);
 std::unique_ptr<Reader> make_mercury_reader(std::unique_ptr<LineReader> in);
 bool looks_like_mercury(std::string_view first_line);
-// The files beside a VTK data file that hold its box (<stem>_boundingBox.vtr, then .vtu).
-std::vector<std::string> vtk_box_file_names(const std::string& data_path);
 // The .restart beside a MercuryDPM .data file (run.data and run.data.N: run.restart).
 std::string mercury_restart_path(const std::string& data_path);
 

@@ -12,9 +12,10 @@ FrameSource::FrameSource(FrameSourceOptions options) : options_(std::move(option
   check_inputs_distinct(options_.paths);
   std::size_t dropped = 0;
   paths_ = in_series_order(without_box_files(options_.paths, dropped));
+  check_box_files_consistent(paths_);
   if (dropped > 0 && options_.tell) {
     options_.tell(false, std::to_string(dropped) +
-                             " of the inputs (*_boundingBox.*) are the boxes of the VTK files beside them, not "
+                             " of the inputs (*boundingBox*) are the boxes of the VTK files beside them, not "
                              "frames: read as their boxes");
   }
 }
@@ -58,6 +59,7 @@ void FrameSource::tell_notes() {
       if (std::find(said_.begin(), said_.end(), text) != said_.end()) continue;
       // A box made up around the points is not the frame's when the user gave one.
       if (options_.boxes.gives_box() && text.find(kBoxAroundPointsNote) != std::string::npos) continue;
+      if (options_.boxes.gives_periodicity() && text.find(kBoxExtentsOnlyNote) != std::string::npos) continue;
       said_.push_back(text);
       if (options_.tell) options_.tell(list == &reader_->warnings(), reader_->name() + ": " + text);
     }

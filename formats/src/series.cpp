@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
@@ -12,6 +13,7 @@ namespace kin::formats {
 
 namespace {
 constexpr std::string_view kBoxSuffix = "_boundingBox";
+constexpr std::string_view kSeriesBoxInsert = "boundingBox_";
 
 // A path without its extension (the last dot of its last component).
 std::string_view stem_of(std::string_view p) {
@@ -63,10 +65,75 @@ std::vector<std::string> in_series_order(std::vector<std::string> paths) {
   return sorted;
 }
 
+namespace {
+
+// The box files' extensions for a data file's (see vtk_box_file_names).
+std::vector<std::string> box_extensions(std::string_view data_extension) {
+  if (data_extension == ".vtk") return {".vtk"};
+  if (data_extension == ".pvtp" || data_extension == ".pvtu") return {".pvtr", ".pvtu"};
+  return {".vtr", ".vtu"};
+}
+
+}  // namespace
+
+std::vector<std::string> vtk_box_file_names(const std::string& data_path) {
+  const std::string_view path(data_path);
+  const std::string_view stem = stem_of(path);
+  const std::string_view extension = path.substr(stem.size());
+  const auto slash = stem.find_last_of('/');
+  const std::size_t name_start = slash == std::string_view::npos ? 0 : slash + 1;
+  const auto extensions = box_extensions(extension);
+  std::vector<std::string> out;
+  // LIGGGHTS's series form, at each run of digits of the name (the last first).
+  for (std::size_t end = stem.size(); end > name_start;) {
+    if (!std::isdigit(static_cast<unsigned char>(stem[end - 1]))) {
+      --end;
+      continue;
+    }
+    std::size_t start = end;
+    while (start > name_start && std::isdigit(static_cast<unsigned char>(stem[start - 1]))) --start;
+    for (const auto& ext : extensions) {
+      out.push_back(std::string(stem.substr(0, start)) + std::string(kSeriesBoxInsert) +
+                    std::string(stem.substr(start)) + ext);
+    }
+    end = start;
+  }
+  for (const auto& ext : extensions) out.push_back(std::string(stem) + std::string(kBoxSuffix) + ext);
+  return out;
+}
+
 std::optional<std::string> box_file_stem(std::string_view path) {
   const std::string_view s = stem_of(path);
-  if (s.size() <= kBoxSuffix.size() || s.substr(s.size() - kBoxSuffix.size()) != kBoxSuffix) return std::nullopt;
-  return std::string(s.substr(0, s.size() - kBoxSuffix.size()));
+  if (s.size() > kBoxSuffix.size() && s.substr(s.size() - kBoxSuffix.size()) == kBoxSuffix) {
+    return std::string(s.substr(0, s.size() - kBoxSuffix.size()));
+  }
+  // LIGGGHTS's series form: "boundingBox_" then the step's digits, in the file's name.
+  const auto slash = s.find_last_of('/');
+  const std::size_t name_start = slash == std::string_view::npos ? 0 : slash + 1;
+  const auto at = s.find(kSeriesBoxInsert, name_start);
+  if (at == std::string_view::npos) return std::nullopt;
+  const std::size_t digits = at + kSeriesBoxInsert.size();
+  if (digits >= s.size() || !std::isdigit(static_cast<unsigned char>(s[digits]))) return std::nullopt;
+  return std::string(s.substr(0, at)) + std::string(s.substr(digits));
+}
+
+void check_box_files_consistent(const std::vector<std::string>& paths) {
+  const std::string* with = nullptr;
+  const std::string* without = nullptr;
+  for (const auto& path : paths) {
+    const std::string_view ext = std::string_view(path).substr(stem_of(path).size());
+    if (ext != ".vtp" && ext != ".vtu" && ext != ".pvtp" && ext != ".pvtu") continue;
+    const auto names = vtk_box_file_names(path);
+    std::error_code ec;
+    const bool boxed =
+        std::any_of(names.begin(), names.end(), [&](const std::string& n) { return std::filesystem::exists(n, ec); });
+    if (boxed && with == nullptr) with = &path;
+    if (!boxed && without == nullptr) without = &path;
+    if (with != nullptr && without != nullptr) {
+      throw Error(*without + ": no box file beside it (" + vtk_box_file_names(*without).front() + " ...), " + *with +
+                  " has one: a series' files all have their box, or none does");
+    }
+  }
 }
 
 std::vector<std::string> without_box_files(const std::vector<std::string>& paths, std::size_t& dropped) {

@@ -3,9 +3,10 @@
 // time steps. Points are the positions; point-data arrays become columns, the names of other
 // codes mapped to kin's (LIGGGHTS and LAMMPS dump vtk: v omega f radius id type; MercuryDPM:
 // Velocity Radius Id; YADE: radii linVelVec angVelVec; MFiX: Diameter Velocity). The box comes
-// from the file beside it that LIGGGHTS and LAMMPS write (<stem>_boundingBox.vtr, a rectilinear
-// grid, or .vtu, the triclinic box's hexahedron); without one, the box is a non-periodic box
-// around the points.
+// from the file beside it that LIGGGHTS and LAMMPS write (vtk_box_file_names: a rectilinear grid,
+// or the triclinic box's hexahedron), which holds extents only: its axes are periodic as kin's
+// own files say (a "pbc" field), else none (a note says so; --periodic or --box-from give the
+// run's). Without one, the box is a non-periodic box around the points.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -20,6 +21,8 @@
 #include "backends.hpp"
 #include "box_codec.hpp"
 #include "kin/error.hpp"
+#include "kin/formats/box_override.hpp"
+#include "kin/formats/series.hpp"
 #include "kin/number_format.hpp"
 #include "line_reader.hpp"
 #include "vtk_data.hpp"
@@ -216,7 +219,8 @@ class VtkReader : public Reader {
     // What kin writes as field data (others' writers too: TimeValue is VTK's own name).
     const auto time = frame.meta.number("TimeValue"), step = frame.meta.number("step");
     const auto dim = frame.meta.number("dimension"), rate = frame.meta.number("shear_rate");
-    for (const char* key : {"TimeValue", "step", "dimension", "shear_rate"}) frame.meta.erase(key);
+    pbc_ = periodic_flags(frame.meta.find("pbc"), e.path);
+    for (const char* key : {"TimeValue", "step", "dimension", "shear_rate", "pbc"}) frame.meta.erase(key);
     frame.time = !std::isnan(e.time) ? e.time : time.value_or(std::nan(""));
     frame.step =
         step ? static_cast<std::int64_t>(*step) : step_of_name(e.path).value_or(static_cast<std::int64_t>(index_));
@@ -430,12 +434,30 @@ class VtkReader : public Reader {
                     ": positions must be finite numbers");
       }
     }
-    const auto box = bounding_box_file(path);
+    std::string box_path;
+    const auto box = bounding_box_file(path, box_path);
+    // A series whose files have box files for some steps only would mix the run's box with
+    // boxes around the points: refused.
+    const bool boxed = box.has_value();
+    if (index_ > 0 && boxed != series_boxed_) {
+      throw Error(path + (boxed ? ": has a box file (" + box_path + "), the series' first file has none"
+                                : ": no box file beside it (" + vtk_box_file_names(path).front() +
+                                      " ...), the series' first file has one (" + first_box_path_ + ")"));
+    }
+    if (index_ == 0) series_boxed_ = boxed, first_box_path_ = box_path;
     if (box) {
       frame.box = *box;
+      if (pbc_) {
+        frame.box.periodic = *pbc_;
+      } else {
+        note(std::string("the box from its box file (") + fs::path(box_path).filename().string() +
+             ", as LIGGGHTS writes it), which holds extents only: " + std::string(kBoxExtentsOnlyNote) +
+             " (--periodic x,y or --box-from the run's text dump give the run's)");
+      }
     } else {
       box_around_points(frame);
-      note(std::string("no box (no _boundingBox file beside the data): ") + kBoxAroundPoints);
+      note(std::string("no box (no box file beside the data: ") +
+           fs::path(vtk_box_file_names(path).front()).filename().string() + " ...): " + kBoxAroundPoints);
     }
     if (!frame.has("id")) {
       auto id = frame.add_integer("id");
@@ -489,17 +511,19 @@ class VtkReader : public Reader {
 
   // LIGGGHTS's and LAMMPS's box file beside a data file: <stem>_boundingBox.vtr (a rectilinear
   // grid of the box's bounds) or .vtu (the hexahedron of a triclinic box's corners).
-  std::optional<Box> bounding_box_file(const std::string& path) const {
+  std::optional<Box> bounding_box_file(const std::string& path, std::string& found) {
     for (const auto& name : vtk_box_file_names(path)) {
       const fs::path candidate(name);
       const std::string ext = candidate.extension().string();
       std::error_code ec;
       if (!fs::exists(candidate, ec)) continue;
       const std::string where = candidate.string();
+      found = where;
+      if (ext == ".vtk") throw Error(where + ": a legacy VTK box file: kin reads the XML ones (.vtr, .vtu)");
       Document doc;
       parse(read_file(where, path), where, doc);
       Box b;
-      if (ext == ".vtr") {
+      if (ext.back() == 'r') {  // .vtr, .pvtr: a rectilinear grid
         const auto piece = doc.root.child("RectilinearGrid").child("Piece");
         const auto coords = piece.child("Coordinates");
         int a = 0;
@@ -518,6 +542,12 @@ class VtkReader : public Reader {
         const auto points = doc.root.child("UnstructuredGrid").child("Piece").child("Points").child("DataArray");
         const auto v = decode(doc, points, 24, where);
         if (v.integer) throw Error(where + ": box corners are integers");
+        if (v.float32) {
+          const std::string text =
+              "the box file's corners are Float32 (7 digits), as LIGGGHTS writes a triclinic box: --box-from the "
+              "run's text dump gives the box exactly";
+          if (std::find(warnings_.begin(), warnings_.end(), text) == warnings_.end()) warnings_.push_back(text);
+        }
         const auto& c = v.reals;
         // Corners 0: lo, 1: lo + a, 3: lo + b, 4: lo + c (LAMMPS's hexahedron order).
         const Vec3 lo{c[0], c[1], c[2]};
@@ -532,10 +562,24 @@ class VtkReader : public Reader {
         b.xz = e_c[0];
         b.yz = e_c[1];
       }
-      b.periodic = {true, true, true};  // a LAMMPS domain; its boundary flags are not in the file
+      b.periodic = {false, false, false};  // the boundary flags are not in the file
       return b;
     }
     return std::nullopt;
+  }
+
+  // kin's "pbc" field ("T T F", as extended XYZ's pbc): the box file's periodic axes.
+  static std::optional<std::array<bool, 3>> periodic_flags(const std::string* text, const std::string& path) {
+    if (!text) return std::nullopt;
+    const auto flags = split_fields(*text);
+    std::array<bool, 3> periodic{};
+    if (flags.size() != 3) throw Error(path + ": field pbc='" + printable(*text) + "' is not three T or F");
+    for (std::size_t a = 0; a < 3; ++a) {
+      if (flags[a] != "T" && flags[a] != "F")
+        throw Error(path + ": field pbc='" + printable(*text) + "' is not three T or F");
+      periodic[a] = flags[a] == "T";
+    }
+    return periodic;
   }
 
   void note(const std::string& text) {
@@ -553,21 +597,16 @@ class VtkReader : public Reader {
   std::size_t index_ = 0;
   int decided_ = 0, said_dim_ = 0;
   bool float32_positions_ = false;
-  std::vector<std::string> z_components_;  // the columns of vectors' z components
-  std::vector<std::string> reading_;       // the parallel files being read, outermost first
-  bool file_has_ids_ = false;              // the frame's data had an id array (read or not)
+  std::vector<std::string> z_components_;   // the columns of vectors' z components
+  std::vector<std::string> reading_;        // the parallel files being read, outermost first
+  bool file_has_ids_ = false;               // the frame's data had an id array (read or not)
+  std::optional<std::array<bool, 3>> pbc_;  // the periodic axes kin's file says, if any
+  bool series_boxed_ = false;               // whether the series' first file had a box file
+  std::string first_box_path_;
   std::vector<std::string> notes_, warnings_;
 };
 
 }  // namespace
-
-std::vector<std::string> vtk_box_file_names(const std::string& data_path) {
-  const fs::path p(data_path);
-  std::vector<std::string> out;
-  for (const char* ext : {".vtr", ".vtu"})
-    out.push_back((p.parent_path() / (p.stem().string() + "_boundingBox" + ext)).string());
-  return out;
-}
 
 std::unique_ptr<Reader> make_vtk_reader(std::string bytes, const std::string& name) {
   return std::make_unique<VtkReader>(std::move(bytes), name);

@@ -1,9 +1,9 @@
 // VTK XML particle files for ParaView: each frame as PolyData (.vtp, vertices) or an
 // UnstructuredGrid (.vtu, vertex cells); every column as point data (vectors x, y, z as one
 // three-component array named by their prefix: v, omega, f, dv, ...; Float64 and Int64 in
-// base64 binary, so every bit comes back), numeric metadata, the time and the step as field
-// data, and the box in <stem>_boundingBox.vtr / .vtu beside it as LAMMPS writes it (so kin and
-// LIGGGHTS users get the box back). A .pvd collection names one file per frame beside it
+// base64 binary, so every bit comes back), numeric metadata, the time, the step and the box's
+// periodic axes (pbc="T T F") as field data, and the box in <stem>_boundingBox.vtr / .vtu beside it as LAMMPS writes it
+// (so kin and LIGGGHTS users get the box back). A .pvd collection names one file per frame beside it
 // (<stem>_<index>.vtp). Text columns are not written.
 #include <algorithm>
 #include <array>
@@ -121,15 +121,23 @@ std::string data_file(const Frame& f, bool polydata) {
   field("step", static_cast<double>(f.step));
   field("dimension", f.dim);
   if (f.box.sheared) field("shear_rate", f.box.shear_rate);
+  // Text: VTK's String array, ascii, each character's code then a 0.
+  auto text = [&](const std::string& name, const std::string& value) {
+    out += "      <DataArray type=\"String\" Name=\"" + xml_escape(name) + "\" NumberOfTuples=\"1\" format=\"ascii\">";
+    for (const char c : value) out += std::to_string(static_cast<unsigned char>(c)) + " ";
+    out += "0</DataArray>\n";
+  };
+  // The box file holds extents only: its periodic axes go here, as extended XYZ's pbc.
+  std::string pbc;
+  for (int a = 0; a < 3; ++a) pbc += std::string(a ? " " : "") + (f.box.periodic[a] ? "T" : "F");
+  text("pbc", pbc);
   for (const auto& [key, value] : f.meta.entries()) {
+    if (key == "pbc") continue;  // (written above, from the box)
     if (const auto v = parse_double(value)) {
       field(key, *v);
       continue;
     }
-    // Text: VTK's String array, ascii, each character's code then a 0.
-    out += "      <DataArray type=\"String\" Name=\"" + xml_escape(key) + "\" NumberOfTuples=\"1\" format=\"ascii\">";
-    for (const char c : value) out += std::to_string(static_cast<unsigned char>(c)) + " ";
-    out += "0</DataArray>\n";
+    text(key, value);
   }
   out += "    </FieldData>\n    <Piece NumberOfPoints=\"" + std::to_string(n) + "\"";
   out += polydata ? " NumberOfVerts=\"" + std::to_string(n) +

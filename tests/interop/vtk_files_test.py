@@ -239,8 +239,13 @@ with tempfile.TemporaryDirectory() as tmp:
     w.SetInputData(rg)
     w.Write()
     info = run("kin-info", "f1.vtp").stdout
-    check("box lo: -1 -2 -0.5" in info and "box hi: 11 12 10.5" in info and "periodic: yes yes yes" in info,
-          f"vtr box: {info}")
+    # Extents only: no axis is periodic unless the user says (LIGGGHTS's box files hold no
+    # boundary flags), and the note says so.
+    check("box lo: -1 -2 -0.5" in info and "box hi: 11 12 10.5" in info and "periodic: no no no" in info
+          and "holds extents only: no axis is taken as periodic" in info, f"vtr box: {info}")
+    r = run("kin-convert", "--periodic", "x,y", "f1.vtp", "-")
+    check('pbc="T T F"' in r.stdout and "holds extents only" not in r.stderr,
+          f"vtr box, --periodic x,y: {r.stdout[:300]} {r.stderr}")
     # Numbered series given as many inputs: read in the order of their numbers.
     for step in (500, 1500, 1000):
         write(polydata(LIGGGHTS), f"dump_{step}.vtp", "binary", True)

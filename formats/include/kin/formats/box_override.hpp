@@ -24,6 +24,9 @@ std::array<bool, 3> parse_periodic_axes(const std::string& text);
 // The start of the readers' note for a file without a box (VTK, H5MD without edges), which a
 // box given by the user makes untrue.
 inline constexpr std::string_view kBoxAroundPointsNote = "a non-periodic box around the points";
+// The same for a box of extents only (LIGGGHTS's VTK box files), untrue once the user says
+// which axes are periodic.
+inline constexpr std::string_view kBoxExtentsOnlyNote = "no axis is taken as periodic";
 
 class BoxOverride {
  public:
@@ -34,6 +37,8 @@ class BoxOverride {
   bool active() const { return box_ || periodic_ || !by_step_.empty(); }
   // Whether frames get a box of the user's (not only periodic axes).
   bool gives_box() const { return box_ || !by_step_.empty(); }
+  // Whether frames get periodic axes of the user's (--periodic, or with the box given).
+  bool gives_periodicity() const { return periodic_ || gives_box(); }
 
   // Gives the frame its box: --box-from's for its step (an error when it has none), else
   // --box's, then --periodic's axes. A shear rate the frame carries is kept. Returns what was
