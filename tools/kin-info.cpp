@@ -94,7 +94,8 @@ int main(int argc, char** argv) {
     inputs = kin::formats::without_box_files(inputs, boxes);
     if (boxes > 0) {
       kin::tools::info(std::to_string(boxes) +
-                       " of the inputs (*boundingBox*) are the boxes of the VTK files beside them: described with "
+                       " of the inputs are the box files of the VTK files beside them (LIGGGHTS's *boundingBox*, "
+                       "YADE's *pericell.*): described with "
                        "them");
     }
     kin::formats::check_box_files_consistent(inputs);

@@ -15,7 +15,8 @@ FrameSource::FrameSource(FrameSourceOptions options) : options_(std::move(option
   check_box_files_consistent(paths_);
   if (dropped > 0 && options_.tell) {
     options_.tell(false, std::to_string(dropped) +
-                             " of the inputs (*boundingBox*) are the boxes of the VTK files beside them, not "
+                             " of the inputs are the box files of the VTK files beside them (LIGGGHTS's *boundingBox*, "
+                             "YADE's *pericell.*), not "
                              "frames: read as their boxes");
   }
 }

@@ -14,6 +14,21 @@ namespace kin::formats {
 namespace {
 constexpr std::string_view kBoxSuffix = "_boundingBox";
 constexpr std::string_view kSeriesBoxInsert = "boundingBox_";
+// YADE's VTKRecorder: <fileName>spheres.<iteration>.vtu and, with the pericell recorder, the
+// periodic cell in <fileName>pericell.<iteration>.vtu.
+constexpr std::string_view kYadeSpheres = "spheres.", kYadeCell = "pericell.";
+
+// Where `marker` followed by a digit starts in the last component of path, if it does.
+std::optional<std::size_t> marked_number(std::string_view path, std::string_view marker) {
+  const auto slash = path.find_last_of('/');
+  const std::size_t name_start = slash == std::string_view::npos ? 0 : slash + 1;
+  const auto at = path.find(marker, name_start);
+  if (at == std::string_view::npos || at + marker.size() >= path.size() ||
+      !std::isdigit(static_cast<unsigned char>(path[at + marker.size()]))) {
+    return std::nullopt;
+  }
+  return at;
+}
 
 // A path without its extension (the last dot of its last component).
 std::string_view stem_of(std::string_view p) {
@@ -84,6 +99,10 @@ std::vector<std::string> vtk_box_file_names(const std::string& data_path) {
   const std::size_t name_start = slash == std::string_view::npos ? 0 : slash + 1;
   const auto extensions = box_extensions(extension);
   std::vector<std::string> out;
+  if (const auto at = marked_number(stem, kYadeSpheres)) {
+    out.push_back(std::string(stem.substr(0, *at)) + std::string(kYadeCell) +
+                  std::string(stem.substr(*at + kYadeSpheres.size())) + ".vtu");
+  }
   // LIGGGHTS's series form, at each run of digits of the name (the last first).
   for (std::size_t end = stem.size(); end > name_start;) {
     if (!std::isdigit(static_cast<unsigned char>(stem[end - 1]))) {
@@ -107,14 +126,14 @@ std::optional<std::string> box_file_stem(std::string_view path) {
   if (s.size() > kBoxSuffix.size() && s.substr(s.size() - kBoxSuffix.size()) == kBoxSuffix) {
     return std::string(s.substr(0, s.size() - kBoxSuffix.size()));
   }
+  // YADE's cell: the spheres' file of the same iteration.
+  if (const auto at = marked_number(s, kYadeCell)) {
+    return std::string(s.substr(0, *at)) + std::string(kYadeSpheres) + std::string(s.substr(*at + kYadeCell.size()));
+  }
   // LIGGGHTS's series form: "boundingBox_" then the step's digits, in the file's name.
-  const auto slash = s.find_last_of('/');
-  const std::size_t name_start = slash == std::string_view::npos ? 0 : slash + 1;
-  const auto at = s.find(kSeriesBoxInsert, name_start);
-  if (at == std::string_view::npos) return std::nullopt;
-  const std::size_t digits = at + kSeriesBoxInsert.size();
-  if (digits >= s.size() || !std::isdigit(static_cast<unsigned char>(s[digits]))) return std::nullopt;
-  return std::string(s.substr(0, at)) + std::string(s.substr(digits));
+  const auto at = marked_number(s, kSeriesBoxInsert);
+  if (!at) return std::nullopt;
+  return std::string(s.substr(0, *at)) + std::string(s.substr(*at + kSeriesBoxInsert.size()));
 }
 
 void check_box_files_consistent(const std::vector<std::string>& paths) {

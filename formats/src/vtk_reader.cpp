@@ -33,6 +33,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// What YADE's VTKRecorder names its periodic cell file (<fileName>pericell.<iteration>.vtu).
+constexpr std::string_view kYadeCell = "pericell.";
+
 std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -338,6 +341,17 @@ class VtkReader : public Reader {
       const auto values = decode(doc, a, count * static_cast<std::size_t>(info.components), path);
       const auto k = static_cast<std::size_t>(info.components);
       if (info.components == 3) z_components_.push_back(m.columns[2]);
+      // Ids written as floating point (YADE's VTKRecorder writes Float64 ids) are integers when
+      // every one is a whole number that a double holds exactly.
+      const bool whole_ids = !values.integer && m.columns.size() == 1 && m.columns[0] == "id" &&
+                             std::all_of(values.reals.begin(), values.reals.end(), [](double v) {
+                               return std::nearbyint(v) == v && std::fabs(v) <= 9007199254740992.0;
+                             });
+      if (whole_ids) {
+        auto col = frame.add_integer("id");
+        for (std::size_t i = 0; i < count; ++i) col[i] = static_cast<std::int64_t>(values.reals[i]);
+        continue;
+      }
       for (std::size_t c = 0; c < m.columns.size(); ++c) {
         if (values.integer && (m.integer || !m.half)) {
           auto col = frame.add_integer(m.columns[c]);
@@ -447,7 +461,9 @@ class VtkReader : public Reader {
     if (index_ == 0) series_boxed_ = boxed, first_box_path_ = box_path;
     if (box) {
       frame.box = *box;
-      if (pbc_) {
+      if (yade_cell_) {
+        take_yade_cell(frame);
+      } else if (pbc_) {
         frame.box.periodic = *pbc_;
       } else {
         note(std::string("the box from its box file (") + fs::path(box_path).filename().string() +
@@ -512,6 +528,7 @@ class VtkReader : public Reader {
   // LIGGGHTS's and LAMMPS's box file beside a data file: <stem>_boundingBox.vtr (a rectilinear
   // grid of the box's bounds) or .vtu (the hexahedron of a triclinic box's corners).
   std::optional<Box> bounding_box_file(const std::string& path, std::string& found) {
+    yade_cell_ = false;
     for (const auto& name : vtk_box_file_names(path)) {
       const fs::path candidate(name);
       const std::string ext = candidate.extension().string();
@@ -542,17 +559,26 @@ class VtkReader : public Reader {
         const auto points = doc.root.child("UnstructuredGrid").child("Piece").child("Points").child("DataArray");
         const auto v = decode(doc, points, 24, where);
         if (v.integer) throw Error(where + ": box corners are integers");
+        // YADE's pericell recorder writes the periodic cell, hSize times the unit cube's corners in
+        // its own order (VTKRecorder.cpp: 0 (0,0,1), 4 the origin, 5 (0,1,0), 7 (1,0,0)).
+        yade_cell_ = candidate.filename().string().find(kYadeCell) != std::string::npos;
         if (v.float32) {
-          const std::string text =
-              "the box file's corners are Float32 (7 digits), as LIGGGHTS writes a triclinic box: --box-from the "
-              "run's text dump gives the box exactly";
+          const std::string text = std::string("the box file's corners are Float32 (7 digits)") +
+                                   (yade_cell_ ? ", as YADE writes its cell: the edges and tilt to 7 digits"
+                                               : ", as LIGGGHTS writes a triclinic box: --box-from the run's text "
+                                                 "dump gives the box exactly");
           if (std::find(warnings_.begin(), warnings_.end(), text) == warnings_.end()) warnings_.push_back(text);
         }
         const auto& c = v.reals;
-        // Corners 0: lo, 1: lo + a, 3: lo + b, 4: lo + c (LAMMPS's hexahedron order).
-        const Vec3 lo{c[0], c[1], c[2]};
-        const Vec3 ea{c[3] - lo[0], c[4] - lo[1], c[5] - lo[2]}, eb{c[9] - lo[0], c[10] - lo[1], c[11] - lo[2]};
-        const Vec3 e_c{c[12] - lo[0], c[13] - lo[1], c[14] - lo[2]};
+        auto corner = [&](int k) { return Vec3{c[3 * k], c[3 * k + 1], c[3 * k + 2]}; };
+        // LAMMPS's and LIGGGHTS's order: 0 lo, 1 lo + a, 3 lo + b, 4 lo + c.
+        const int o = yade_cell_ ? 4 : 0, ka = yade_cell_ ? 7 : 1, kb = yade_cell_ ? 5 : 3, kc = yade_cell_ ? 0 : 4;
+        const Vec3 lo = corner(o);
+        auto edge = [&](int k) {
+          const Vec3 p = corner(k);
+          return Vec3{p[0] - lo[0], p[1] - lo[1], p[2] - lo[2]};
+        };
+        const Vec3 ea = edge(ka), eb = edge(kb), e_c = edge(kc);
         if (ea[1] != 0.0 || ea[2] != 0.0 || eb[2] != 0.0 || !(ea[0] > 0.0 && eb[1] > 0.0 && e_c[2] > 0.0)) {
           throw Error(where + ": the box is not in LAMMPS's form (a along x, b in the xy plane)");
         }
@@ -562,10 +588,37 @@ class VtkReader : public Reader {
         b.xz = e_c[0];
         b.yz = e_c[1];
       }
-      b.periodic = {false, false, false};  // the boundary flags are not in the file
+      // A YADE cell is periodic along every axis (the recorder writes one only then); the others'
+      // box files hold no boundary flags.
+      b.periodic = {yade_cell_, yade_cell_, yade_cell_};
       return b;
     }
     return std::nullopt;
+  }
+
+  // YADE shears its cell continuously (the tilt grows past Lx); a tilt and the same tilt less
+  // Lx make one lattice, so the cell becomes kin's Lees-Edwards box with the offset in
+  // [-Lx/2, Lx/2] (std::remainder: exact) and the positions, wrapped by YADE into its cell, are
+  // wrapped into that box (x moves by whole Lx; y and the velocities are unchanged).
+  void take_yade_cell(Frame& frame) {
+    note(
+        "the box from YADE's periodic cell (pericell recorder): periodic along every axis; linVelVec is "
+        "each grain's whole velocity moved to its wrapped image (VTKRecorder: vel - velGrad pos + velGrad "
+        "wrapped(pos))");
+    Box& b = frame.box;
+    const double lx = b.length(0);
+    if (std::fabs(b.xy) <= 0.5 * lx) return;
+    const double tilt = b.xy;
+    b.xy = std::remainder(tilt, lx);
+    note(
+        "YADE's cell tilts past Lx/2: taken as the Lees-Edwards offset in [-Lx/2, Lx/2] (the tilt less whole "
+        "Lx, the same lattice), the positions wrapped into it");
+    auto x = frame.real("x"), y = frame.real("y"), z = frame.real("z");
+    for (std::size_t i = 0; i < frame.size(); ++i) {
+      Vec3 r{x[i], y[i], z[i]};
+      b.wrap(r);
+      x[i] = r[0], y[i] = r[1], z[i] = r[2];
+    }
   }
 
   // kin's "pbc" field ("T T F", as extended XYZ's pbc): the box file's periodic axes.
@@ -601,6 +654,7 @@ class VtkReader : public Reader {
   std::vector<std::string> reading_;        // the parallel files being read, outermost first
   bool file_has_ids_ = false;               // the frame's data had an id array (read or not)
   std::optional<std::array<bool, 3>> pbc_;  // the periodic axes kin's file says, if any
+  bool yade_cell_ = false;                  // the box file was YADE's pericell recorder's
   bool series_boxed_ = false;               // whether the series' first file had a box file
   std::string first_box_path_;
   std::vector<std::string> notes_, warnings_;

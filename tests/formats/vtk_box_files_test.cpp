@@ -39,6 +39,17 @@ TEST(VtkBoxFiles, AreLookedForUnderLiggghtsAndKinNames) {
   EXPECT_EQ(formats::vtk_box_file_names("run2/d.vtp").front(), "run2/d_boundingBox.vtr");
 }
 
+// YADE's VTKRecorder: <fileName>spheres.<iter>.vtu and its cell, <fileName>pericell.<iter>.vtu.
+TEST(VtkBoxFiles, OfYadeAreItsCell) {
+  EXPECT_EQ(formats::vtk_box_file_names("out/yade-spheres.900.vtu").front(), "out/yade-pericell.900.vtu");
+  EXPECT_EQ(formats::box_file_stem("out/yade-pericell.900.vtu"), "out/yade-spheres.900");
+  std::size_t dropped = 0;
+  EXPECT_EQ(formats::without_box_files(
+                {"y-spheres.0.vtu", "y-pericell.0.vtu", "y-spheres.100.vtu", "y-pericell.100.vtu"}, dropped),
+            (std::vector<std::string>{"y-spheres.0.vtu", "y-spheres.100.vtu"}));
+  EXPECT_FALSE(formats::box_file_stem("out/spheres.vtu"));
+}
+
 TEST(VtkBoxFiles, NameTheirDataFile) {
   EXPECT_EQ(formats::box_file_stem("post/dumpboundingBox_1000.vtr"), "post/dump1000");
   EXPECT_EQ(formats::box_file_stem("post/dump1000_boundingBox.vtu"), "post/dump1000");

@@ -296,7 +296,7 @@ with tempfile.TemporaryDirectory() as tmp:
     # boxes, not frames; alone, an error.
     check(os.path.exists("kin_boundingBox.vtu"), "kin wrote no box file beside kin.vtu")
     r = run("kin-convert", "kin.vtu", "kin_boundingBox.vtu", "-")
-    check(r.returncode == 0 and r.stdout.count("Properties=") == 1 and "are the boxes of the VTK files" in r.stderr,
+    check(r.returncode == 0 and r.stdout.count("Properties=") == 1 and "are the box files of the VTK files" in r.stderr,
           f"box file among the inputs: exit {r.returncode}, {r.stdout.count('Properties=')} frames, {r.stderr!r}")
     r = run("kin-info", "kin_boundingBox.vtu")
     check(r.returncode == 1 and "a box file" in r.stderr, f"box file read alone: {r.returncode} {r.stderr!r}")

@@ -29,15 +29,17 @@ std::vector<std::string> in_series_order(std::vector<std::string> paths);
 // - LIGGGHTS's dump custom/vtk for a series ('post/dump*.vtp'): "boundingBox_" where the '*'
 //   was, before the step (post/dumpboundingBox_1000.vtr for post/dump1000.vtp; the step's
 //   digit run is not known, so each run of digits in the name, the last first);
-// - LIGGGHTS for one file, LAMMPS's dump vtk and kin: <stem>_boundingBox.<ext>.
+// - LIGGGHTS for one file, LAMMPS's dump vtk and kin: <stem>_boundingBox.<ext>;
+// - YADE's VTKRecorder with the pericell recorder: yade-pericell.<iter>.vtu for
+//   yade-spheres.<iter>.vtu (the periodic cell), first.
 // The extension: a rectilinear grid (.vtr, .pvtr after a parallel .pvtp/.pvtu) for an orthogonal
 // box, the hexahedron's unstructured grid (.vtu, .pvtu) for a triclinic one; legacy .vtk files
 // keep .vtk (dump_custom_vtk.cpp's setFileCurrent and write_vtp/write_vtu).
 std::vector<std::string> vtk_box_file_names(const std::string& data_path);
 
-// The path of a LIGGGHTS/LAMMPS box file (<stem>_boundingBox.<ext>, or LIGGGHTS's series form
-// <prefix>boundingBox_<step...>.<ext>) with the box part and the extension taken out (the data
-// file's stem), or nullopt when it is not one.
+// The path of a box file (<stem>_boundingBox.<ext>, LIGGGHTS's series form
+// <prefix>boundingBox_<step...>.<ext>, YADE's <prefix>pericell.<iter>.vtu) with the box part
+// and the extension taken out (the data file's stem), or nullopt when it is not one.
 std::optional<std::string> box_file_stem(std::string_view path);
 
 // Refuses VTK data files of which some have a box file beside them and some not (LIGGGHTS
