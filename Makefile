@@ -8,12 +8,12 @@ FUZZ_SECONDS ?= 60
 
 # Debian packages: the build, the interoperability tests (lammps, ASE, MDAnalysis, h5py),
 # the fuzzers (clang), the figures (gnuplot), the format check (clang-format) and the cluster
-# examples' tests (Slurm, munge, GNU parallel), the real LIGGGHTS run of the VTK tests (liggghts).
+# examples' tests (Slurm, munge, GNU parallel), the real LIGGGHTS and YADE runs of the VTK tests.
 DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libhdf5-dev libfftw3-dev libgsl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev zlib1g-dev \
-  clang libclang-rt-14-dev libomp-dev lammps python3-ase python3-mdanalysis python3-h5py python3-numpy \
+  clang libclang-rt-14-dev libomp-dev lammps liggghts yade python3-ase python3-mdanalysis python3-h5py python3-numpy \
   gnuplot-nox time clang-format \
-  libpugixml-dev libzstd-dev python3-vtk9 python3-meshio slurm-wlm munge parallel liggghts
+  libpugixml-dev libzstd-dev python3-vtk9 python3-meshio slurm-wlm munge parallel
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 

@@ -84,10 +84,13 @@ add_test(NAME interop.lammps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/la
 add_test(NAME interop.lammps3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/lammps3d_test.sh ${KIN_TOOLS_DIR})
 add_test(NAME interop.lammps_msd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/lammps_msd_test.sh ${KIN_TOOLS_DIR})
 add_test(NAME interop.liggghts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/liggghts_test.sh ${KIN_TOOLS_DIR})
+add_test(NAME interop.yade COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/yade_test.sh ${KIN_TOOLS_DIR})
+# YADE listens on localhost ports 9000 and 21000 while it runs: one YADE at a time.
+set_tests_properties(interop.yade PROPERTIES RESOURCE_LOCK yade)
 foreach(script ase_test h5md_readers_test vtk_files_test mdanalysis_msd_test)
   add_test(NAME interop.${script} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/interop/${script}.py ${KIN_TOOLS_DIR})
 endforeach()
-set_tests_properties(interop.lammps interop.lammps3d interop.lammps_msd interop.liggghts interop.ase_test interop.h5md_readers_test interop.vtk_files_test interop.mdanalysis_msd_test PROPERTIES LABELS interop SKIP_RETURN_CODE 77)
+set_tests_properties(interop.lammps interop.lammps3d interop.lammps_msd interop.liggghts interop.yade interop.ase_test interop.h5md_readers_test interop.vtk_files_test interop.mdanalysis_msd_test PROPERTIES LABELS interop SKIP_RETURN_CODE 77)
 
 # kin's frame stream read by a Python reader written from DESIGN.md alone (numpy).
 add_test(NAME formats.kin_stream_python COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/kin_stream_reader.py ${KIN_TOOLS_DIR})
