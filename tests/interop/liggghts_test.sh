@@ -30,10 +30,10 @@ grep -q "dumpboundingBox_1000.vtr, as LIGGGHTS writes it), which holds extents o
 # A shell glob names the box files too: they are the frames' boxes, not frames.
 expect_status 0 "$TOOLS/kin-info" post/dump*
 [ "$(grep -c '^file: post/dump[0-9]*.vtp$' "$work/out")" = 3 ] && [ "$(grep -c '^file:' "$work/out")" = 3 ] &&
-  grep -q "3 of the inputs (\*boundingBox\*) are the boxes" "$work/err" && pass ||
+  grep -q "3 of the inputs are the box files of the VTK files beside them" "$work/err" && pass ||
   fail "post/dump*: $(cat "$work/out" "$work/err")"
 expect_status 0 "$TOOLS/kin-convert" post/dump* glob.xyz
-grep -c '^400$' glob.xyz | grep -qx 3 && grep -q "3 of the inputs (\*boundingBox\*) are the boxes" "$work/err" && pass ||
+grep -c '^400$' glob.xyz | grep -qx 3 && grep -q "3 of the inputs are the box files of the VTK files beside them" "$work/err" && pass ||
   fail "kin-convert post/dump*: $(cat "$work/err")"
 # The run's boundaries from its text dump: x and y periodic, z not; the note is gone.
 "$TOOLS/kin-convert" --box-from 'txt/dump*.txt' --columns id,x,y,z,vx,vy,vz,radius post/dump*.vtp vtk.xyz 2> box.err
