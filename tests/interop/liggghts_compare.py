@@ -12,18 +12,7 @@ import sys
 
 import numpy as np
 
-
-def kin_frames(path):
-    """The frames of kin's extended XYZ: a list of (header, rows as a float array)."""
-    frames = []
-    with open(path) as f:
-        while True:
-            count = f.readline()
-            if not count:
-                return frames
-            header = f.readline()
-            rows = np.array([f.readline().split() for _ in range(int(count))], dtype=float)
-            frames.append((header, rows))
+from kin_frames import fail, kin_frames
 
 
 def liggghts_frame(path):
@@ -35,10 +24,6 @@ def liggghts_frame(path):
     n = int(lines[lines.index("ITEM: NUMBER OF ATOMS") + 1])
     return step, np.array([line.split() for line in lines[at + 1:at + 1 + n]], dtype=float)
 
-
-def fail(message):
-    print("FAIL: " + message)
-    sys.exit(1)
 
 
 def frames(kin_path, text_paths):

@@ -8,10 +8,7 @@
 TOOLS=$1
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../tools/lib.sh"
-if ! command -v liggghts > /dev/null; then
-  echo "SKIP: liggghts (Debian package liggghts) is not installed; 'make deps' installs it"
-  exit 77
-fi
+require liggghts liggghts
 cd "$work"
 mkdir -p post txt
 # (LIGGGHTS crashes writing to a screen or log it was told is none: both go to files.)

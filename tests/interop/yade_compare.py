@@ -13,17 +13,7 @@ import sys
 
 import numpy as np
 
-
-def kin_frames(path):
-    frames = []
-    with open(path) as f:
-        while True:
-            count = f.readline()
-            if not count:
-                return frames
-            header = f.readline()
-            rows = np.array([f.readline().split() for _ in range(int(count))], dtype=float)
-            frames.append((header, rows))
+from kin_frames import fail, kin_frames
 
 
 def export(path):
@@ -33,10 +23,6 @@ def export(path):
         rows = np.array([line.split() for line in f], dtype=float)
     return int(iteration), h, float(gdot), rows
 
-
-def fail(message):
-    print("FAIL: " + message)
-    sys.exit(1)
 
 
 def lattice(header):

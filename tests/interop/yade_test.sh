@@ -7,10 +7,7 @@
 TOOLS=$1
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../tools/lib.sh"
-if ! command -v yade > /dev/null; then
-  echo "SKIP: yade (Debian package yade) is not installed; 'make deps' installs it"
-  exit 77
-fi
+require yade yade
 cd "$work"
 expect_status 0 yade -n -x "$here/yade_shear.py" 1000
 [ -f yade-spheres.900.vtu ] && [ -f yade-pericell.900.vtu ] && [ -f export.900.txt ] && pass ||

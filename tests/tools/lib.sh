@@ -32,3 +32,10 @@ finish() {
   echo "$passes passed, $failures failed"
   [ "$failures" -eq 0 ]
 }
+
+# require PROGRAM PACKAGE : skips the test (status 77) when PROGRAM is not installed.
+require() {
+  command -v "$1" > /dev/null && return
+  echo "SKIP: $1 (Debian package $2) is not installed; 'make deps' installs it"
+  exit 77
+}
