@@ -6,7 +6,8 @@
 // from the file beside it that LIGGGHTS and LAMMPS write (vtk_box_file_names: a rectilinear grid,
 // or the triclinic box's hexahedron), which holds extents only: its axes are periodic as kin's
 // own files say (a "pbc" field), else none (a note says so; --periodic or --box-from give the
-// run's). Without one, the box is a non-periodic box around the points.
+// run's). YADE's cell file (pericell recorder) is a box periodic along every axis, its tilt
+// brought within Lx/2. Without any, the box is a non-periodic box around the points.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -525,8 +526,9 @@ class VtkReader : public Reader {
     }
   }
 
-  // LIGGGHTS's and LAMMPS's box file beside a data file: <stem>_boundingBox.vtr (a rectilinear
-  // grid of the box's bounds) or .vtu (the hexahedron of a triclinic box's corners).
+  // The box file beside a data file, under any name vtk_box_file_names gives (`found` gets its
+  // path): a rectilinear grid of the box's bounds (.vtr, .pvtr) or the hexahedron of a
+  // triclinic box's corners (.vtu, .pvtu; YADE's cell in YADE's corner order).
   std::optional<Box> bounding_box_file(const std::string& path, std::string& found) {
     yade_cell_ = false;
     for (const auto& name : vtk_box_file_names(path)) {
