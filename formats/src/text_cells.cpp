@@ -1,6 +1,7 @@
 #include "text_cells.hpp"
 
 #include <algorithm>
+#include <charconv>
 
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
@@ -34,6 +35,49 @@ std::size_t row_bound(const std::vector<const Column*>& columns) {
   return bytes;
 }
 
+// Rows of numbers only, laid out in one buffer sized for the longest they can be (a real's text
+// is at most 25 characters, an integer's 20, each with its separator, and write_number's 32
+// bytes of scratch at the end): a resize of the text per number, and the dispatch on the
+// column's type per cell, were a fifth of writing a frame. False, nothing written, when a
+// column is text.
+bool append_numeric_rows(std::string& out, const std::vector<const Column*>& columns, std::size_t first,
+                         std::size_t last) {
+  struct Cell {
+    const double* real = nullptr;
+    const std::int64_t* integer = nullptr;
+  };
+  std::vector<Cell> cells;
+  std::size_t row = 1;
+  for (const Column* c : columns) {
+    Cell cell;
+    if (c != nullptr) {
+      if (c->type() == ColumnType::Text) return false;
+      if (c->type() == ColumnType::Real) cell.real = std::get<std::vector<double>>(c->data).data();
+      if (c->type() == ColumnType::Integer) cell.integer = std::get<std::vector<std::int64_t>>(c->data).data();
+    }
+    row += c == nullptr ? 2 : cell.real != nullptr ? 26 : 21;
+    cells.push_back(cell);
+  }
+  const std::size_t old = out.size();
+  out.resize(old + (last - first) * row + 32);
+  char* p = out.data() + old;
+  for (std::size_t i = first; i < last; ++i) {
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (k > 0) *p++ = ' ';
+      if (cells[k].real != nullptr) {
+        p = write_number(p, cells[k].real[i]);
+      } else if (cells[k].integer != nullptr) {
+        p = std::to_chars(p, p + 24, cells[k].integer[i]).ptr;
+      } else {
+        *p++ = '0';
+      }
+    }
+    *p++ = '\n';
+  }
+  out.resize(static_cast<std::size_t>(p - out.data()));
+  return true;
+}
+
 void append_row(std::string& buf, const std::vector<const Column*>& columns, std::size_t i, std::string_view where) {
   for (std::size_t k = 0; k < columns.size(); ++k) {
     if (k > 0) buf += ' ';
@@ -65,7 +109,9 @@ void write_rows(const std::string& head, TextOutput& out, const std::vector<cons
       t.reserve(kChunk * row_bound(columns));
       const std::size_t first = (c0 + static_cast<std::size_t>(c)) * kChunk;
       try {
-        for (std::size_t i = first; i < std::min(n, first + kChunk); ++i) append_row(t, columns, i, where);
+        if (!append_numeric_rows(t, columns, first, std::min(n, first + kChunk))) {
+          for (std::size_t i = first; i < std::min(n, first + kChunk); ++i) append_row(t, columns, i, where);
+        }
       } catch (const Error& e) {
         errors[static_cast<std::size_t>(c)] = e.what();
       }
@@ -81,6 +127,7 @@ void write_rows(const std::string& head, TextOutput& out, const std::vector<cons
 }
 
 void append_rows(std::string& text, const std::vector<const Column*>& columns, std::size_t n, std::string_view where) {
+  if (append_numeric_rows(text, columns, 0, n)) return;
   text.reserve(text.size() + n * row_bound(columns));
   for (std::size_t i = 0; i < n; ++i) append_row(text, columns, i, where);
 }

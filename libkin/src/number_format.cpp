@@ -180,13 +180,16 @@ char* write_shortest(char* out, double v) {
 
 }  // namespace
 
+char* write_number(char* out, double v) {
+  if (std::isnan(v)) v = std::numeric_limits<double>::quiet_NaN();  // "nan", never "-nan"
+  return std::isfinite(v) && v != 0.0 ? write_shortest(out, v) : std::to_chars(out, out + 32, v).ptr;
+}
+
 void append_number(std::string& out, double v) {
   // Written in place at the end of out (a copy through a buffer costs a third of the time).
   const std::size_t old_size = out.size();
   out.resize(old_size + 32);
-  char* first = out.data() + old_size;
-  if (std::isnan(v)) v = std::numeric_limits<double>::quiet_NaN();  // "nan", never "-nan"
-  char* end = std::isfinite(v) && v != 0.0 ? write_shortest(first, v) : std::to_chars(first, first + 32, v).ptr;
+  char* end = write_number(out.data() + old_size, v);
   out.resize(static_cast<std::size_t>(end - out.data()));
 }
 

@@ -15,6 +15,9 @@ namespace kin {
 // Appends the shortest text that reads back to the same double ("inf", "-inf" too; every NaN
 // is "nan", whatever its sign bit).
 void append_number(std::string& out, double v);
+// The same text written at out, returning its end: up to 32 bytes are written there (the text,
+// at most 25 characters, then scratch), for writers that lay out many numbers in one buffer.
+char* write_number(char* out, double v);
 void append_number(std::string& out, std::int64_t v);
 std::string format_number(double v);
 
