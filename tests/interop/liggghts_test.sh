@@ -51,6 +51,18 @@ sum_neighbours() { awk 'NF == 3 && $1 ~ /^[0-9]+$/ { s += $3 } END { print s }' 
 [ "$(sum_neighbours g_open.xyz)" -lt "$(sum_neighbours g_vtk.xyz)" ] && pass ||
   fail "neighbours without periodic x, y: $(sum_neighbours g_open.xyz), with: $(sum_neighbours g_vtk.xyz)"
 
+# The boundaries reach the analyses: kin-corr needs every axis periodic and refuses the run's
+# walls in z, from the VTK files given the text dump's boundaries as from the text dump itself.
+for source in vtk text; do
+  if [ $source = vtk ]; then
+    expect_status 1 "$TOOLS/kin-corr" -q -c vz --box-from 'txt/dump*.txt' post/dump1000.vtp
+  else
+    expect_status 1 "$TOOLS/kin-corr" -q -c vz txt/dump1000.txt
+  fi
+  grep -q "correlations need a box periodic along every axis: this one is not along z" "$work/err" && pass ||
+    fail "kin-corr on the $source frames: $(cat "$work/err")"
+done
+
 # A triclinic box: LIGGGHTS's box file is the hexahedron (post/dumpboundingBox_<step>.vtu), its
 # corners Float32 like the points; the text dump gives the tilt exactly and the boundaries.
 mkdir -p tri/post tri/txt
