@@ -88,17 +88,11 @@ int main(int argc, char** argv) {
   kin::tools::declare_stdout(app);
   return kin::tools::run(app, argc, argv, [&] {
     kin::tools::check_outputs(inputs);
-    // A glob names LIGGGHTS's box files beside the data ('post/dump*'): they are the data's
-    // boxes, described with it.
-    std::size_t boxes = 0;
-    inputs = kin::formats::without_box_files(inputs, boxes);
-    if (boxes > 0) {
-      kin::tools::info(std::to_string(boxes) +
-                       " of the inputs are the box files of the VTK files beside them (LIGGGHTS's *boundingBox*, "
-                       "YADE's *pericell.*): described with "
-                       "them");
-    }
-    kin::formats::check_box_files_consistent(inputs);
+    // A glob names the box files beside VTK data ('post/dump*'): they are the data's boxes,
+    // described with it.
+    std::string said;
+    inputs = kin::formats::data_files_of(inputs, said);
+    if (!said.empty()) kin::tools::info(said);
     int status = 0, described = 0;
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       if (kin::tools::stdin_is_terminal_input(inputs[i])) {

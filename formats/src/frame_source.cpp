@@ -10,15 +10,9 @@ namespace kin::formats {
 
 FrameSource::FrameSource(FrameSourceOptions options) : options_(std::move(options)) {
   check_inputs_distinct(options_.paths);
-  std::size_t dropped = 0;
-  paths_ = in_series_order(without_box_files(options_.paths, dropped));
-  check_box_files_consistent(paths_);
-  if (dropped > 0 && options_.tell) {
-    options_.tell(false, std::to_string(dropped) +
-                             " of the inputs are the box files of the VTK files beside them (LIGGGHTS's *boundingBox*, "
-                             "YADE's *pericell.*), not "
-                             "frames: read as their boxes");
-  }
+  std::string said;
+  paths_ = in_series_order(data_files_of(options_.paths, said));
+  if (!said.empty() && options_.tell) options_.tell(false, said);
 }
 
 FrameSource::FrameSource(FrameSource&&) noexcept = default;

@@ -155,6 +155,17 @@ void check_box_files_consistent(const std::vector<std::string>& paths) {
   }
 }
 
+std::vector<std::string> data_files_of(const std::vector<std::string>& paths, std::string& said) {
+  std::size_t dropped = 0;
+  auto kept = without_box_files(paths, dropped);
+  check_box_files_consistent(kept);
+  said = dropped == 0 ? std::string()
+                      : std::to_string(dropped) +
+                            " of the inputs are the box files of the VTK files beside them (LIGGGHTS's "
+                            "*boundingBox*, YADE's *pericell.*), not frames: read as their boxes";
+  return kept;
+}
+
 std::vector<std::string> without_box_files(const std::vector<std::string>& paths, std::size_t& dropped) {
   std::vector<std::string> stems;
   for (const auto& p : paths) stems.emplace_back(stem_of(p));

@@ -463,7 +463,7 @@ class VtkReader : public Reader {
     if (box) {
       frame.box = *box;
       if (yade_cell_) {
-        take_yade_cell(frame);
+        take_yade_cell(frame, path);
       } else if (pbc_) {
         frame.box.periodic = *pbc_;
       } else {
@@ -602,12 +602,18 @@ class VtkReader : public Reader {
   // Lx make one lattice, so the cell becomes kin's Lees-Edwards box with the offset in
   // [-Lx/2, Lx/2] (std::remainder: exact) and the positions, wrapped by YADE into its cell, are
   // wrapped into that box (x moves by whole Lx; y and the velocities are unchanged).
-  void take_yade_cell(Frame& frame) {
+  void take_yade_cell(Frame& frame, const std::string& path) {
     note(
         "the box from YADE's periodic cell (pericell recorder): periodic along every axis; linVelVec is "
         "each grain's whole velocity moved to its wrapped image (VTKRecorder: vel - velGrad pos + velGrad "
         "wrapped(pos))");
     Box& b = frame.box;
+    // Only an xy tilt is brought back: one in xz or yz past half its edge would need the same
+    // for c, which no analysis of kin's shear geometry uses; refused rather than imaged wrong.
+    if (std::fabs(b.xz) > 0.5 * b.length(0) || std::fabs(b.yz) > 0.5 * b.length(1)) {
+      throw Error(path + ": YADE's cell tilts in xz or yz past half an edge (xz = " + readable(b.xz) +
+                  ", yz = " + readable(b.yz) + "): kin brings back only a tilt in xy");
+    }
     const double lx = b.length(0);
     if (std::fabs(b.xy) <= 0.5 * lx) return;
     const double tilt = b.xy;

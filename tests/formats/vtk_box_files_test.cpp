@@ -35,7 +35,8 @@ TEST(VtkBoxFiles, AreLookedForUnderLiggghtsAndKinNames) {
   EXPECT_EQ(formats::vtk_box_file_names("a/1000_particles.vtu").front(), "a/boundingBox_1000_particles.vtr");
   EXPECT_TRUE(contains(formats::vtk_box_file_names("p5.vtk"), "pboundingBox_5.vtk"));
   // (digits in a folder's name are not the step's)
-  for (const auto& name : formats::vtk_box_file_names("run2/d.vtp")) EXPECT_EQ(name.find("run"), 0U) << name;
+  for (const auto& name : formats::vtk_box_file_names("run2/d.vtp"))
+    EXPECT_EQ(name.find("runboundingBox_"), std::string::npos) << name;
   EXPECT_EQ(formats::vtk_box_file_names("run2/d.vtp").front(), "run2/d_boundingBox.vtr");
 }
 

@@ -47,6 +47,10 @@ std::optional<std::string> box_file_stem(std::string_view path);
 // the run's boxes). Throws kin::Error naming a file without one and a file with one.
 void check_box_files_consistent(const std::vector<std::string>& paths);
 
+// The inputs that hold frames: without_box_files, then check_box_files_consistent. `said` gets
+// the one line to tell the user when box files were among them ("" when none).
+std::vector<std::string> data_files_of(const std::vector<std::string>& paths, std::string& said);
+
 // The inputs without the box files of data files among them (dump_*.vtu names both): those are
 // the data's boxes, read by the VTK reader, not frames. `dropped` counts them.
 std::vector<std::string> without_box_files(const std::vector<std::string>& paths, std::size_t& dropped);
