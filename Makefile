@@ -8,12 +8,16 @@ FUZZ_SECONDS ?= 60
 
 # Debian packages: the build, the interoperability tests (lammps, ASE, MDAnalysis, h5py),
 # the fuzzers (clang), the figures (gnuplot), the format check (clang-format) and the cluster
-# examples' tests (Slurm, munge, GNU parallel), the real LIGGGHTS and YADE runs of the VTK tests.
+# examples' tests (Slurm, munge, GNU parallel), the real LIGGGHTS and YADE runs of the VTK tests,
+# and the Python module (pybind11, its tests with pytest, pandas, Dask, the notebook's matplotlib and
+# nbclient).
 DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libhdf5-dev libfftw3-dev libgsl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev zlib1g-dev \
   clang libclang-rt-14-dev libomp-dev lammps liggghts yade python3-ase python3-mdanalysis python3-h5py python3-numpy \
   gnuplot-nox time clang-format \
-  libpugixml-dev libzstd-dev python3-vtk9 python3-meshio slurm-wlm munge parallel
+  libpugixml-dev libzstd-dev python3-vtk9 python3-meshio slurm-wlm munge parallel \
+  pybind11-dev python3-dev python3-pytest python3-pandas python3-dask python3-distributed \
+  python3-matplotlib python3-nbformat python3-nbclient python3-ipykernel
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 

@@ -21,6 +21,7 @@ kin_library(kin EXPORT_NAME kin SOURCES
   src/number_format.cpp
   src/power_law.cpp
   src/rev.cpp
+  src/settings_text.cpp
   src/statistic.cpp
   src/statistics/correlation.cpp
   src/statistics/msd.cpp

@@ -66,7 +66,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (::stat(path_.c_str(), &st) == 0) {
     // Renaming over needs only the folder's permission: a file `>` could not write stays.
     if (::faccessat(AT_FDCWD, path_.c_str(), W_OK, AT_EACCESS) != 0) {
-      throw Error(path_ + ": cannot replace it: " + std::strerror(errno));
+      throw FileError(path_ + ": cannot replace it: " + std::strerror(errno));
     }
     replaces_ = true;
     mode_ = st.st_mode & 07777;
@@ -99,7 +99,7 @@ AtomicFile::~AtomicFile() {
 int AtomicFile::open_for_writing() const {
   if (descriptor_ >= 0) return descriptor_;
   const int fd = ::open(temp_path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) throw Error(path_ + ": cannot create: " + std::strerror(errno));
+  if (fd < 0) throw FileError(path_ + ": cannot create: " + std::strerror(errno));
   if (replaces_) {
     // The umask shaped the new file's mode; the file it replaces decides. Only root can give a
     // file away, and a failure there leaves the file the writer's: not worth failing the run.
@@ -108,7 +108,7 @@ int AtomicFile::open_for_writing() const {
     if (::fchmod(fd, mode_) != 0) {
       const int e = errno;
       ::close(fd);
-      throw Error(path_ + ": cannot keep its mode: " + std::strerror(e));
+      throw FileError(path_ + ": cannot keep its mode: " + std::strerror(e));
     }
   }
   return fd;
@@ -118,13 +118,13 @@ void AtomicFile::carry_over_mode() const {
   if (!replaces_) return;
   if (::geteuid() == 0 && ::chown(temp_.c_str(), uid_, gid_) != 0) {
   }
-  if (::chmod(temp_.c_str(), mode_) != 0) throw Error(path_ + ": cannot keep its mode: " + std::strerror(errno));
+  if (::chmod(temp_.c_str(), mode_) != 0) throw FileError(path_ + ": cannot keep its mode: " + std::strerror(errno));
 }
 
 void AtomicFile::commit() {
   if (temp_.empty()) return;
   if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
-    throw Error(path_ + ": cannot rename into place: " + std::strerror(errno));
+    throw FileError(path_ + ": cannot rename into place: " + std::strerror(errno));
   }
   committed_ = true;
 }

@@ -42,7 +42,7 @@ void FdSink::write_all(std::string_view bytes) {
     const ssize_t w = ::write(fd_, p, left);
     if (w < 0) {
       if (errno == EINTR) continue;
-      throw Error(name_ + ": write error: " + std::strerror(errno));
+      throw FileError(name_ + ": write error: " + std::strerror(errno));
     }
     p += w;
     left -= static_cast<std::size_t>(w);
@@ -64,7 +64,7 @@ void FdSink::finish() {
   if (owned_) {
     const int fd = fd_;
     fd_ = -1;
-    if (::close(fd) != 0) throw Error(name_ + ": write error on close: " + std::strerror(errno));
+    if (::close(fd) != 0) throw FileError(name_ + ": write error on close: " + std::strerror(errno));
   }
 }
 

@@ -19,7 +19,7 @@ FdSource::FdSource(const std::string& path) : name_(path) {
     return;
   }
   fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd_ < 0) throw Error(path + ": cannot open: " + std::strerror(errno));
+  if (fd_ < 0) throw FileError(path + ": cannot open: " + std::strerror(errno));
   owned_ = true;
 }
 
@@ -32,7 +32,7 @@ std::size_t FdSource::read(char* buf, std::size_t n) {
     const ssize_t r = ::read(fd_, buf, n);
     if (r >= 0) return static_cast<std::size_t>(r);
     if (errno == EINTR) continue;
-    throw Error(name_ + ": read error: " + std::strerror(errno));
+    throw FileError(name_ + ": read error: " + std::strerror(errno));
   }
 }
 

@@ -94,7 +94,7 @@ Restart read_restart(const std::string& data_path) {
   // A restart beside the data that cannot be read must not pass for "no periodic boundaries".
   if (fs::is_directory(path, ec)) throw Error(r.path + ": is a directory, not the run's .restart");
   std::ifstream in(path);
-  if (!in) throw Error(r.path + ": cannot read it: " + std::strerror(errno));
+  if (!in) throw FileError(r.path + ": cannot read it: " + std::strerror(errno));
   bool have_time = false, started = false;
   std::string line;
   for (std::int64_t number = 1; std::getline(in, line); ++number) {

@@ -100,14 +100,14 @@ std::string read_file(const std::string& path, const std::string& referrer) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw Error(referrer + ": " + path + " is a directory, not a VTK file");
   std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw Error(referrer + ": cannot open " + path + ": " + std::strerror(errno));
+  if (!in) throw FileError(referrer + ": cannot open " + path + ": " + std::strerror(errno));
   const auto size = in.tellg();
   std::string bytes;
   if (size > 0) {  // one read of the whole file (a stream iterator costs more than the inflation)
     bytes.resize(static_cast<std::size_t>(size));
     in.seekg(0);
     in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!in) throw Error(referrer + ": cannot read " + path + ": " + std::strerror(errno));
+    if (!in) throw FileError(referrer + ": cannot read " + path + ": " + std::strerror(errno));
     return bytes;
   }
   in.seekg(0);  // a pipe or a special file: no size to ask

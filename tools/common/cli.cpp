@@ -10,6 +10,7 @@
 
 #include "common/pipe_waiting.hpp"
 #include "kin/error.hpp"
+#include "kin/settings_text.hpp"
 #include "kin/formats/format.hpp"
 #include "kin/number_format.hpp"
 
@@ -133,30 +134,22 @@ void add_frames_option(CLI::App& app, FrameSelection& selection) {
       ->type_name("SLICE");
 }
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::string item;
-  for (const char c : text) {
-    if (c == ',') {
-      if (!item.empty()) out.push_back(item);
-      item.clear();
-    } else {
-      item += c;
-    }
-  }
-  if (!item.empty()) out.push_back(item);
-  return out;
-}
+std::vector<std::string> split_list(const std::string& text) { return kin::split_list(text); }
 
 std::vector<std::string> column_list(const std::string& option, const std::string& text) {
-  auto names = split_list(text);
-  if (names.empty()) throw CLI::ValidationError(option, "names no column");
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    for (std::size_t j = 0; j < k; ++j) {
-      if (names[j] == names[k]) throw CLI::ValidationError(option, "names '" + names[k] + "' twice");
-    }
+  try {
+    return kin::column_list(text);
+  } catch (const UsageError& e) {
+    throw CLI::ValidationError(option, e.what());
   }
-  return names;
+}
+
+std::vector<double> number_list(const std::string& option, const std::string& text) {
+  try {
+    return kin::parse_positive_numbers(text);
+  } catch (const UsageError& e) {
+    throw CLI::ValidationError(option, e.what());
+  }
 }
 
 std::string readable(double v) { return kin::readable(v); }

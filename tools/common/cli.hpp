@@ -45,6 +45,8 @@ std::vector<std::string> split_list(const std::string& text);
 // A list of column names for `option`: throws CLI::ValidationError (exit 2) when it names none
 // or a column twice.
 std::vector<std::string> column_list(const std::string& option, const std::string& text);
+// Positive numbers and FIRST:LAST:STEP ranges (kin::parse_positive_numbers) for `option`.
+std::vector<double> number_list(const std::string& option, const std::string& text);
 
 // Validators for numeric options: NaN and infinities are refused, and the range is said as a
 // person writes it ("a positive number", "a number in [0, 1]"), in --help and in the error.

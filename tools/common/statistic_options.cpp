@@ -1,7 +1,6 @@
 #include "common/statistic_options.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "common/physics_options.hpp"
@@ -10,41 +9,6 @@
 namespace kin::tools {
 
 namespace {
-
-// More widths than any REV curve needs (the paper's has 39).
-constexpr int kMaxValues = 100000;
-
-std::vector<double> parse_numbers(const std::string& option, const std::string& text) {
-  std::vector<double> out;
-  for (const auto& item : split_list(text)) {
-    // FIRST:LAST:STEP expands to a range (inclusive).
-    if (item.find(':') != std::string::npos) {
-      std::vector<double> parts;
-      std::stringstream s(item);
-      std::string p;
-      while (std::getline(s, p, ':')) {
-        const auto v = kin::parse_double(p);
-        if (!v || !std::isfinite(*v)) throw CLI::ValidationError(option, "'" + item + "' is not FIRST:LAST:STEP");
-        parts.push_back(*v);
-      }
-      if (parts.size() != 3 || !(parts[0] > 0.0) || !(parts[2] > 0.0) || parts[1] < parts[0]) {
-        throw CLI::ValidationError(option, "'" + item + "' is not FIRST:LAST:STEP with 0 < FIRST <= LAST, STEP > 0");
-      }
-      if ((parts[1] - parts[0]) / parts[2] > kMaxValues) {
-        throw CLI::ValidationError(option, "'" + item + "' makes over " + std::to_string(kMaxValues) + " values");
-      }
-      for (double w = parts[0]; w <= parts[1] * (1.0 + 1e-12); w += parts[2]) out.push_back(w);
-      continue;
-    }
-    const auto v = kin::parse_double(item);
-    if (!v || !(*v > 0.0) || !std::isfinite(*v)) {
-      throw CLI::ValidationError(option, "'" + item + "' is not a positive number");
-    }
-    out.push_back(*v);
-  }
-  if (out.empty()) throw CLI::ValidationError(option, "no values");
-  return out;
-}
 
 std::pair<double, double> parse_range(const std::string& text) {
   const auto colon = text.find(':');
@@ -94,14 +58,14 @@ void add_rev_options(CLI::App& app, RevOptions& o) {
 }
 
 RevSettings rev_settings(const CLI::App& app, const RevOptions& o, bool part_of_split_run) {
-  const auto thresholds = parse_numbers("--threshold", o.thresholds);
+  const auto thresholds = number_list("--threshold", o.thresholds);
   for (const double t : thresholds) {
     if (!(t > 0.0 && t <= 1.0)) throw CLI::ValidationError("--threshold", "thresholds must be in (0, 1]");
   }
   if (o.partial && o.cells != "exact") throw CLI::ValidationError("--partial", "needs --cells exact");
   if (o.columns.empty()) throw CLI::ValidationError("--columns", "give the columns to take the REV curves of");
   return {.columns = column_list("--columns", o.columns),
-          .widths = parse_numbers("--widths", o.widths),
+          .widths = number_list("--widths", o.widths),
           .default_widths = app.count("--widths") == 0,
           .width_text = o.widths,
           .part_of_split_run = part_of_split_run,

@@ -28,7 +28,7 @@ PdfSettings pdf_settings(const PdfOptions& options);
 
 // -c, --widths, --threshold, --ddof, --cells, --partial, --diameter.
 struct RevOptions {
-  std::string columns, widths = "2:40:1", thresholds = "0.95", cells = "exact";
+  std::string columns, widths = kRevDefaultWidths, thresholds = kRevDefaultThresholds, cells = "exact";
   int ddof = 0;
   bool partial = false;
   std::optional<double> diameter;

@@ -20,6 +20,13 @@ class UsageError : public Error {
   using Error::Error;
 };
 
+// A file the system would not open, read or write (the message ends with its reason, strerror's):
+// the Python module raises it as an OSError.
+class FileError : public Error {
+ public:
+  using Error::Error;
+};
+
 // Bytes of an input quoted in a message, made printable: control bytes (a NUL would cut the
 // message short) become \xNN.
 inline std::string printable(std::string_view bytes) {

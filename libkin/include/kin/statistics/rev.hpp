@@ -15,6 +15,10 @@
 
 namespace kin {
 
+// The widths and thresholds the tools and the Python module take when none are given.
+inline constexpr const char* kRevDefaultWidths = "2:40:1";
+inline constexpr const char* kRevDefaultThresholds = "0.95";
+
 struct RevSettings {
   std::vector<std::string> columns;
   std::vector<double> widths;   // in d
