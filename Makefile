@@ -21,7 +21,9 @@ DEB_PACKAGES = cmake g++ make pkg-config libeigen3-dev libhdf5-dev libfftw3-dev 
 
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
-.PHONY: all deps build test test-asan golden format format-check fuzz bench clean
+PREFIX ?= /usr/local
+
+.PHONY: all deps build test test-asan golden format format-check fuzz bench clean install
 
 all: deps build
 	$(MAKE) -C examples/paper -j$(JOBS) TOOLS=$(abspath $(BUILD))/tools
@@ -41,6 +43,12 @@ deps:
 build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS)
+
+# The tools, the libraries with their headers and CMake package, and the Python module into
+# Debian's python3's site folder under PREFIX (lib/python3.X/dist-packages: on its path for
+# /usr/local; for another PREFIX, PYTHONPATH=PREFIX/lib/python3.X/dist-packages).
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

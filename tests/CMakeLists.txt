@@ -136,3 +136,17 @@ foreach(script outputs_test data_loss_test crashes_test silent_test traps_test c
 endforeach()
 add_test(NAME hostile.h5md_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hostile/h5md_test.py ${KIN_TOOLS_DIR})
 set_tests_properties(hostile.h5md_test PROPERTIES LABELS tools SKIP_RETURN_CODE 77)
+
+# The Python module (label python: the AddressSanitizer build has no module), pytest over it
+# against the tools as built, each file a test; and its install into a temporary prefix.
+if(TARGET kin_python)
+  foreach(file test_frames test_analyses test_statistics test_shear test_examples)
+    add_test(NAME python.${file} COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+             ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}.py)
+    set_tests_properties(python.${file} PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;KIN_TOOLS=${KIN_TOOLS_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+  add_test(NAME python.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/install_test.sh ${CMAKE_BINARY_DIR}
+           ${CMAKE_COMMAND} ${KIN_PYTHON_INSTALL_DIR})
+  set_tests_properties(python.install PROPERTIES LABELS "python;install")
+endif()

@@ -50,7 +50,8 @@ class H5mdWriter : public Writer {
     errno = 0;
     const hid_t created = H5Fcreate(file_.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (created < 0) {
-      throw FileError(path_ + ": cannot create the file" + (errno != 0 ? std::string(": ") + std::strerror(errno) : ""));
+      throw FileError(path_ + ": cannot create the file" +
+                      (errno != 0 ? std::string(": ") + std::strerror(errno) : ""));
     }
     h5_ = Handle(created, H5Fclose);
     file_.carry_over_mode();

@@ -143,8 +143,8 @@ takes it as it takes a frame of grains: kin.Pdf(["dvy"]).add(kin.pairs(frame)).)
 
   m.def(
       "grid",
-      [](const PyFrame& f, const std::string& column, double cell, std::optional<std::tuple<std::string, double, double>> slab,
-         std::optional<double> diameter) {
+      [](const PyFrame& f, const std::string& column, double cell,
+         std::optional<std::tuple<std::string, double, double>> slab, std::optional<double> diameter) {
         if (!(cell > 0.0 && std::isfinite(cell))) throw UsageError("cell must be a positive number");
         const double d = resolve_diameter(f.frame, diameter).value;
         std::optional<Slab> s;
@@ -164,7 +164,8 @@ takes it as it takes a frame of grains: kin.Pdf(["dvy"]).add(kin.pairs(frame)).)
         auto* cp = count.mutable_data();
         for (std::size_t k = 0; k < g.count.size(); ++k) {
           cp[k] = g.count[k];
-          mp[k] = g.count[k] > 0 ? g.sum[k] / static_cast<double>(g.count[k]) : std::numeric_limits<double>::quiet_NaN();
+          mp[k] =
+              g.count[k] > 0 ? g.sum[k] / static_cast<double>(g.count[k]) : std::numeric_limits<double>::quiet_NaN();
         }
         py::dict out;
         for (int a = 0; a < g.dim; ++a) {

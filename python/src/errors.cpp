@@ -15,9 +15,9 @@ void bind_errors(py::module_& m) {
       PyExc_ValueError, nullptr);
   static PyObject* usage = PyErr_NewExceptionWithDoc(
       "kin.UsageError", "The request is wrong, not the data (a tool exits 2 for it).", error, nullptr);
-  static PyObject* file = PyErr_NewExceptionWithDoc(
-      "kin.FileError", "A file the system would not open, read or write; an OSError too.",
-      py::make_tuple(py::handle(error), py::handle(PyExc_OSError)).release().ptr(), nullptr);
+  static PyObject* file =
+      PyErr_NewExceptionWithDoc("kin.FileError", "A file the system would not open, read or write; an OSError too.",
+                                py::make_tuple(py::handle(error), py::handle(PyExc_OSError)).release().ptr(), nullptr);
   m.add_object("Error", py::handle(error).inc_ref());
   m.add_object("UsageError", py::handle(usage).inc_ref());
   m.add_object("FileError", py::handle(file).inc_ref());

@@ -2,10 +2,10 @@
 // are views of the frame's own memory (no copy; the array keeps the frame alive), text columns
 // as lists; frames are also made from numpy arrays, so that a simulation's output held in
 // Python enters kin without a file.
+#include <pybind11/operators.h>
+
 #include <cmath>
 #include <limits>
-
-#include <pybind11/operators.h>
 
 #include "bindings.hpp"
 #include "kin/error.hpp"
@@ -32,12 +32,9 @@ py::array view(std::span<T> values, py::handle owner) {
 py::object column_values(PyFrame& f, const std::string& name, py::handle owner) {
   const Column& column = f.frame.column(name);
   switch (column.type()) {
-    case ColumnType::Real:
-      return view(f.frame.real(name), owner);
-    case ColumnType::Integer:
-      return view(f.frame.integer(name), owner);
-    case ColumnType::Text:
-      break;
+    case ColumnType::Real: return view(f.frame.real(name), owner);
+    case ColumnType::Integer: return view(f.frame.integer(name), owner);
+    case ColumnType::Text: break;
   }
   const auto text = f.frame.text(name);
   return py::cast(std::vector<std::string>(text.begin(), text.end()));
@@ -60,8 +57,8 @@ void set_column(PyFrame& f, const std::string& name, py::handle values) {
   const py::array array = py::array::ensure(values);
   if (!array) throw UsageError("column '" + name + "': give a numpy array or a list of strings");
   if (array.ndim() != 1 || static_cast<std::size_t>(array.size()) != frame.size()) {
-    throw UsageError("column '" + name + "' has shape " + std::string(py::str(array.attr("shape"))) +
-                     ", the frame " + std::to_string(frame.size()) + " grains");
+    throw UsageError("column '" + name + "' has shape " + std::string(py::str(array.attr("shape"))) + ", the frame " +
+                     std::to_string(frame.size()) + " grains");
   }
   const char kind = array.dtype().kind();
   const bool integer = kind == 'i' || kind == 'u' || kind == 'b';
@@ -138,7 +135,8 @@ in the frames' units.)")
            "Box(lengths, *, lo=(0, 0, 0), xy=0, xz=0, yz=0, periodic=(True, True, True), shear_rate=None): "
            "2 lengths for a 2D box (Lz 1); a shear_rate makes it a Lees-Edwards box.")
       .def_property(
-          "lo", [](const Box& b) { return vec3(b.lo); }, [](Box& b, const std::vector<double>& v) { b.lo = to_vec3(v, "lo"); })
+          "lo", [](const Box& b) { return vec3(b.lo); },
+          [](Box& b, const std::vector<double>& v) { b.lo = to_vec3(v, "lo"); })
       .def_property(
           "lengths", [](const Box& b) { return vec3(b.lengths); },
           [](Box& b, const std::vector<double>& v) { b.lengths = to_vec3(v, "lengths"); })
@@ -173,9 +171,10 @@ in the frames' units.)")
       .def("__repr__", [](const Box& b) {
         std::string s = "kin.Box(lengths=(" + join(std::vector<double>(b.lengths.begin(), b.lengths.end())) +
                         "), lo=(" + join(std::vector<double>(b.lo.begin(), b.lo.end())) + ")";
-        if (b.triclinic()) s += ", xy=" + format_number(b.xy) + ", xz=" + format_number(b.xz) + ", yz=" + format_number(b.yz);
-        s += std::string(", periodic=(") + (b.periodic[0] ? "True" : "False") + ", " + (b.periodic[1] ? "True" : "False") +
-             ", " + (b.periodic[2] ? "True" : "False") + ")";
+        if (b.triclinic())
+          s += ", xy=" + format_number(b.xy) + ", xz=" + format_number(b.xz) + ", yz=" + format_number(b.yz);
+        s += std::string(", periodic=(") + (b.periodic[0] ? "True" : "False") + ", " +
+             (b.periodic[1] ? "True" : "False") + ", " + (b.periodic[2] ? "True" : "False") + ")";
         if (b.lees_edwards()) s += ", shear_rate=" + format_number(b.shear_rate);
         return s + ")";
       });
@@ -278,12 +277,12 @@ treats one.)")
       .def_property_readonly(
           "source", [](const PyFrame& f) { return py::make_tuple(f.identity, f.index); },
           "(input identity, index in that input) of a frame read by kin.read; ('', -1) for one made in Python")
-      .def("copy", [](const PyFrame& f) { return PyFrame(f); }, "A copy with its own memory")
+      .def(
+          "copy", [](const PyFrame& f) { return PyFrame(f); }, "A copy with its own memory")
       .def("__eq__", [](const PyFrame& a, const PyFrame& b) { return a.frame == b.frame; })
       .def("__repr__", [](const PyFrame& f) {
-        return "<kin.Frame step " + std::to_string(f.frame.step) + ", " + std::to_string(f.frame.size()) +
-               " grains, " + std::to_string(f.frame.dim) + "D, " + std::to_string(f.frame.columns().size()) +
-               " columns>";
+        return "<kin.Frame step " + std::to_string(f.frame.step) + ", " + std::to_string(f.frame.size()) + " grains, " +
+               std::to_string(f.frame.dim) + "D, " + std::to_string(f.frame.columns().size()) + " columns>";
       });
 }
 

@@ -40,7 +40,9 @@ class FrameReader {
   }
 
   const std::vector<std::string>& notes() const { return notes_; }
-  std::int64_t count() const { return without_gil([&] { return source_->count_selected(); }); }
+  std::int64_t count() const {
+    return without_gil([&] { return source_->count_selected(); });
+  }
   const std::vector<std::string>& paths() const { return source_->paths(); }
 
  private:
@@ -93,8 +95,8 @@ formats::Format format_for(const std::string& path, const std::string& format) {
     return *f;
   }
   if (const auto f = formats::format_from_extension(path)) return *f;
-  throw UsageError(path + ": cannot tell the format from its extension: give format=" +
-                   join(formats::writable_format_names(), '|'));
+  throw UsageError(
+      path + ": cannot tell the format from its extension: give format=" + join(formats::writable_format_names(), '|'));
 }
 
 }  // namespace
@@ -108,16 +110,14 @@ void bind_io(py::module_& m) {
       .def_property_readonly("paths", &FrameReader::paths, "The inputs in the order they are read")
       .def("count", &FrameReader::count, "How many frames the selection holds (a first pass of skips)");
 
-  m.def(
-      "_read",
-      [](const std::vector<std::string>& patterns, std::int64_t first, std::optional<std::int64_t> last,
-         std::int64_t step, std::int64_t shard_k, std::int64_t shard_n, bool shard_blocks, int dim,
-         const std::vector<std::string>& columns, std::optional<Box> box, const std::string& box_text,
-         const std::string& box_from, const std::string& periodic, const std::string& inputs) {
-        return FrameReader(source_options(patterns, first, last, step, shard_k, shard_n, shard_blocks, dim, columns, box,
-                                          box_text, box_from, periodic),
-                           inputs);
-      });
+  m.def("_read", [](const std::vector<std::string>& patterns, std::int64_t first, std::optional<std::int64_t> last,
+                    std::int64_t step, std::int64_t shard_k, std::int64_t shard_n, bool shard_blocks, int dim,
+                    const std::vector<std::string>& columns, std::optional<Box> box, const std::string& box_text,
+                    const std::string& box_from, const std::string& periodic, const std::string& inputs) {
+    return FrameReader(source_options(patterns, first, last, step, shard_k, shard_n, shard_blocks, dim, columns, box,
+                                      box_text, box_from, periodic),
+                       inputs);
+  });
 
   m.def(
       "_write",

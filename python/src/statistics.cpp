@@ -183,25 +183,25 @@ class PyStatistic {
 void bind_statistics(py::module_& m) {
   py::class_<PyStatistic>(m, "_Statistic", "A kin statistic (kin/statistic.hpp); see kin.Statistic.")
       .def(py::init<>())
-      .def(
-          "_pdf",
-          [](PyStatistic& self, const std::vector<std::string>& columns, int bins,
-             std::optional<std::pair<double, double>> range, bool fits, const std::string& units,
-             std::optional<double> diameter, std::optional<double> density, std::optional<double> pressure) {
-            if (bins < 1 || bins > (1 << 24)) throw UsageError("bins must be from 1 to 16777216");
-            if (range && !(std::isfinite(range->first) && std::isfinite(range->second) && range->first < range->second)) {
-              throw UsageError("range: expected (lo, hi), finite numbers with lo < hi");
-            }
-            if (units != "raw" && units != "inertial") throw UsageError("units: raw or inertial");
-            for (const auto& v : {diameter, density, pressure}) {
-              if (v) require_positive("diameter, density and pressure", *v);
-            }
-            self.set(std::make_unique<PdfStatistic>(PdfSettings{.columns = columns_of("columns", columns),
-                                                                .bins = bins,
-                                                                .range = range,
-                                                                .fits = fits,
-                                                                .units = {units, diameter, density, pressure}}));
-          })
+      .def("_pdf",
+           [](PyStatistic& self, const std::vector<std::string>& columns, int bins,
+              std::optional<std::pair<double, double>> range, bool fits, const std::string& units,
+              std::optional<double> diameter, std::optional<double> density, std::optional<double> pressure) {
+             if (bins < 1 || bins > (1 << 24)) throw UsageError("bins must be from 1 to 16777216");
+             if (range &&
+                 !(std::isfinite(range->first) && std::isfinite(range->second) && range->first < range->second)) {
+               throw UsageError("range: expected (lo, hi), finite numbers with lo < hi");
+             }
+             if (units != "raw" && units != "inertial") throw UsageError("units: raw or inertial");
+             for (const auto& v : {diameter, density, pressure}) {
+               if (v) require_positive("diameter, density and pressure", *v);
+             }
+             self.set(std::make_unique<PdfStatistic>(PdfSettings{.columns = columns_of("columns", columns),
+                                                                 .bins = bins,
+                                                                 .range = range,
+                                                                 .fits = fits,
+                                                                 .units = {units, diameter, density, pressure}}));
+           })
       .def("_rev",
            [](PyStatistic& self, const std::vector<std::string>& columns, std::optional<std::string> widths,
               const std::string& thresholds, int ddof, const std::string& cells, bool partial,
@@ -253,7 +253,8 @@ void bind_statistics(py::module_& m) {
                                    .diameter = diameter};
              for (std::size_t a = 0; a < grid_cells.size(); ++a) {
                if (grid_cells[a] < 4 || grid_cells[a] > (1 << 16)) {
-                 throw UsageError("grid_cells: " + std::to_string(grid_cells[a]) + " is not a cell count from 4 to 65536");
+                 throw UsageError("grid_cells: " + std::to_string(grid_cells[a]) +
+                                  " is not a cell count from 4 to 65536");
                }
                s.grid_cells[a] = grid_cells[a];
              }
@@ -263,7 +264,8 @@ void bind_statistics(py::module_& m) {
       .def("_zones",
            [](PyStatistic& self, const std::vector<std::string>& columns, double k) {
              require_positive("k", k);
-             self.set(std::make_unique<ZonesStatistic>(ZonesSettings{.columns = columns_of("columns", columns), .k = k}));
+             self.set(
+                 std::make_unique<ZonesStatistic>(ZonesSettings{.columns = columns_of("columns", columns), .k = k}));
            })
       .def("_msd",
            [](PyStatistic& self, std::int64_t max_lag, std::int64_t run_frames, int blocks, const std::string& origin,

@@ -22,9 +22,7 @@ py::tuple table_to_python(const Table& table) {
         values = py::array_t<std::int64_t>(v.size(), v.data());
         break;
       }
-      case ColumnType::Text:
-        values = py::cast(std::get<std::vector<std::string>>(column.data));
-        break;
+      case ColumnType::Text: values = py::cast(std::get<std::vector<std::string>>(column.data)); break;
     }
     columns.append(py::make_tuple(column.name, std::string(to_string(column.type())), values));
   }
@@ -33,7 +31,8 @@ py::tuple table_to_python(const Table& table) {
 
 void bind_tables(py::module_& m) {
   m.def(
-      "_read_table", [](const std::string& path) { return table_to_python(without_gil([&] { return formats::read_table(path); })); },
+      "_read_table",
+      [](const std::string& path) { return table_to_python(without_gil([&] { return formats::read_table(path); })); },
       py::arg("path"));
   m.def(
       "_read_table_text",

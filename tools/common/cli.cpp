@@ -10,9 +10,9 @@
 
 #include "common/pipe_waiting.hpp"
 #include "kin/error.hpp"
-#include "kin/settings_text.hpp"
 #include "kin/formats/format.hpp"
 #include "kin/number_format.hpp"
+#include "kin/settings_text.hpp"
 
 namespace kin::tools {
 
