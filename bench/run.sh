@@ -221,6 +221,9 @@ column -t -s $'\t' "$st"
 # Pipelines with text or kin's binary frames between the tools (issue 26).
 "$here/stream.sh" "$build"
 
+# The Python module against the tools and numpy (issue 27).
+"$here/python.sh" "$build"
+
 # kin-msd against MDAnalysis's EinsteinMSD (issue 24).
 "$here/msd.sh" "$build"
 

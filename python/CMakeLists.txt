@@ -11,6 +11,7 @@ pybind11_add_module(kin_python MODULE
   src/module.cpp
   src/shear.cpp
   src/statistics.cpp
+  src/strain.cpp
   src/tables.cpp)
 set_target_properties(kin_python PROPERTIES OUTPUT_NAME _kin LIBRARY_OUTPUT_DIRECTORY ${kin_python_dir})
 target_link_libraries(kin_python PRIVATE kin::kin kin::formats kin::sim)

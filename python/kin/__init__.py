@@ -19,13 +19,21 @@ would not open. Nothing is printed: what a tool says on stderr is in reader.note
 frame.resolved, statistic.warnings, and kin.KinWarning warnings.
 """
 import glob as _glob
+import os as _os
 
-from . import _kin
-from ._kin import (Box, Error, FileError, Frame, FrameReader, ShearRun, UsageError, autocorrelation_time,
+# kin's OpenMP threads sleep when they have no work instead of spinning for it, unless the user
+# said otherwise: between kin's calls the cores are Python's and kin's reading thread's. libgomp
+# reads this once, when it is loaded (with _kin, unless something loaded it before). Measured,
+# kin.read + kin.gradient + kin.Pdf on 10^4 grains x 20 frames, 2 threads: 0.061 s spinning,
+# 0.045 s sleeping (bench/README.md, "Python").
+_os.environ.setdefault("OMP_WAIT_POLICY", "passive")
+
+from . import _kin  # noqa: E402
+from ._kin import (Box, Error, FileError, Frame, FrameReader, ShearRun, Strain, UsageError, autocorrelation_time,
                    blocks, fit_power_law, gradient, grid, nonaffine, pairs, shear, writable_formats)
 
 __all__ = ["Box", "Frame", "FrameReader", "Error", "UsageError", "FileError", "KinWarning", "read", "write",
-           "nonaffine", "gradient", "pairs", "grid", "blocks", "autocorrelation_time", "fit_power_law", "shear",
+           "nonaffine", "gradient", "pairs", "grid", "Strain", "blocks", "autocorrelation_time", "fit_power_law", "shear",
            "Statistic", "Pdf", "Rev", "Correlation", "Zones", "Msd", "Vacf", "read_statistic", "read_table",
            "writable_formats"]
 
@@ -53,9 +61,9 @@ def _inputs_text(paths):
 
 
 def read(paths, frames=None, shard=None, shard_by="stride", dim=None, columns=None, box=None, box_from=None,
-         periodic=None):
+         periodic=None, prefetch=True):
     """read(paths, frames=None, shard=None, shard_by="stride", dim=None, columns=None, box=None,
-    box_from=None, periodic=None) -> iterator of kin.Frame
+    box_from=None, periodic=None, prefetch=True) -> iterator of kin.Frame
 
     The frames of every format kin reads (LAMMPS dumps, plain, gzip or zstd; extended XYZ; H5MD;
     VTK files, .pvd collections, LIGGGHTS's box files and YADE's cell beside them; MercuryDPM .data;
@@ -67,7 +75,9 @@ def read(paths, frames=None, shard=None, shard_by="stride", dim=None, columns=No
     (others are passed over unparsed; positions always come). box: a kin.Box or the tools' --box
     text ("LX,LY[,LZ]", "XLO:XHI,YLO:YHI[,...]"), for files that hold none; box_from: a file or glob
     of the same run whose boxes the frames take, by step; periodic: "x,y", "none" (--periodic).
-    The reader's notes say how the input was read (the tools say them on stderr).
+    The reader's notes say how the input was read (the tools say them on stderr). prefetch: the
+    next frame is read on a thread of its own while this one is worked on (two frames in memory;
+    False: one).
     """
     expanded = _expanded(paths)
     first, last, step = 0, None, 1
@@ -88,7 +98,7 @@ def read(paths, frames=None, shard=None, shard_by="stride", dim=None, columns=No
     if periodic is not None and not isinstance(periodic, str):
         periodic = ",".join(periodic) if periodic else "none"
     return _kin._read(expanded, first, last, step, k, n, shard_by == "block", dim or 0, list(columns or []), box,
-                      box_text, box_from or "", periodic or "", _inputs_text(expanded))
+                      box_text, box_from or "", periodic or "", _inputs_text(expanded), prefetch)
 
 
 def write(path, frames, format=None):

@@ -52,6 +52,18 @@ double resolve_neighbour_cutoff(PyFrame& f, std::optional<double> cutoff, std::o
   return c.value;
 }
 
+// The calling thread's gradient, which keeps its buffers from frame to frame as a tool's do (one
+// per Python thread: calls release the GIL and may run at once).
+VelocityGradient& gradient_for(int min_neighbours, double min_eigen_ratio) {
+  thread_local std::optional<VelocityGradient> gradient;
+  thread_local VelocityGradientOptions options;
+  if (!gradient || options.min_neighbours != min_neighbours || options.min_eigen_ratio != min_eigen_ratio) {
+    options = {.cutoff = 0.0, .min_neighbours = min_neighbours, .min_eigen_ratio = min_eigen_ratio};
+    gradient.emplace(options);
+  }
+  return *gradient;
+}
+
 std::vector<double> numbers(const py::handle& values) {
   const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values);
   if (!a || a.ndim() != 1) throw UsageError("give a one-dimensional array of numbers");
@@ -99,8 +111,7 @@ frame.resolved["shear_rate"] says which rate was used and where it came from.)")
         if (!(min_eigen_ratio >= 0.0 && min_eigen_ratio <= 1.0)) throw UsageError("min_eigen_ratio must be in [0, 1]");
         resolve_rate(f, gdot, false);
         const double cut = resolve_neighbour_cutoff(f, cutoff, diameter);
-        VelocityGradient gradient(
-            {.cutoff = 0.0, .min_neighbours = min_neighbours, .min_eigen_ratio = min_eigen_ratio});
+        VelocityGradient& gradient = gradient_for(min_neighbours, min_eigen_ratio);
         const auto counts = without_gil([&] { return gradient.apply(f.frame, cut); });
         f.resolved["nan_too_few_neighbours"] = {static_cast<double>(counts.too_few_neighbours), "counted"};
         f.resolved["nan_near_singular"] = {static_cast<double>(counts.near_singular), "counted"};

@@ -35,6 +35,7 @@ void bind_analyses(py::module_& m);
 void bind_tables(py::module_& m);
 void bind_statistics(py::module_& m);
 void bind_shear(py::module_& m);
+void bind_strain(py::module_& m);
 
 // A table as Python builds a DataFrame of it: (metadata as [(key, value)], [(name, type,
 // values)]), real and integer columns as numpy arrays, text ones as lists.

@@ -1,7 +1,9 @@
 // kin.read and kin.write: the frames of any input kin reads, through the tools' own frame source
 // (globs, numbered series, .pvd collections, box files beside VTK files, --box, --box-from,
 // --periodic, --frames, --shard), and any format kin writes.
+#include <future>
 #include <memory>
+#include <mutex>
 
 #include "bindings.hpp"
 #include "kin/error.hpp"
@@ -14,50 +16,87 @@ namespace kin::python {
 
 namespace {
 
-// The frames of a read, one at a time. What the readers tell (a box made up, ids in file order)
-// is kept in notes, and warnings are raised as Python warnings (kin.KinWarning): nothing is
-// printed.
+// The frames of a read, one at a time. The next frame is read on a thread of its own while
+// Python works on this one (reading is a third of kin.read + kin.gradient + kin.Pdf on 10^4
+// grains: bench/README.md, "Python"); so two frames are held at a time, never copied. What the
+// readers tell (a box made up, ids in file order) is kept in notes, and warnings are raised as
+// Python warnings (kin.KinWarning): nothing is printed.
 class FrameReader {
  public:
-  FrameReader(formats::FrameSourceOptions options, std::string inputs) : inputs_(std::move(inputs)) {
+  FrameReader(formats::FrameSourceOptions options, std::string inputs, bool prefetch)
+      : inputs_(std::move(inputs)), prefetch_(prefetch) {
     options.tell = [this](bool warning, const std::string& text) {
-      (warning ? pending_warnings_ : notes_).push_back(text);
+      const std::lock_guard lock(told_mutex_);
+      (warning ? pending_warnings_ : pending_notes_).push_back(text);
     };
     source_ = std::make_unique<formats::FrameSource>(std::move(options));
   }
+  FrameReader(const FrameReader&) = delete;
+  FrameReader& operator=(const FrameReader&) = delete;
+  ~FrameReader() {
+    if (ahead_.valid()) ahead_.wait();  // (the thread touches no Python object: no GIL needed)
+  }
 
   PyFrame next() {
-    PyFrame f;
-    // (The readers' messages name the file and line themselves.)
-    const bool got = without_gil([&] { return source_->next(f.frame); });
-    warn();
-    if (!got) throw py::stop_iteration();
-    f.identity = source_->identity();
-    f.index = source_->file_index();
-    f.inputs = inputs_;
-    f.where = source_->where();
-    return f;
+    if (done_) throw py::stop_iteration();
+    Read read = without_gil([&] {
+      Read r = ahead_.valid() ? ahead_.get() : read_one();
+      if (r.got && prefetch_) ahead_ = std::async(std::launch::async, [this] { return read_one(); });
+      return r;
+    });
+    tell();
+    if (!read.got) {
+      done_ = true;
+      throw py::stop_iteration();
+    }
+    read.frame.inputs = inputs_;
+    return std::move(read.frame);
   }
 
-  const std::vector<std::string>& notes() const { return notes_; }
-  std::int64_t count() const {
-    return without_gil([&] { return source_->count_selected(); });
+  const std::vector<std::string>& notes() {
+    tell();
+    return notes_;
   }
+  std::int64_t count() const { return without_gil([&] { return source_->count_selected(); }); }
   const std::vector<std::string>& paths() const { return source_->paths(); }
 
  private:
-  void warn() {
-    if (pending_warnings_.empty()) return;
-    const auto category = py::module_::import("kin").attr("KinWarning");
-    for (const auto& text : pending_warnings_) {
-      notes_.push_back(text);
-      PyErr_WarnEx(category.ptr(), text.c_str(), 2);
+  struct Read {
+    bool got = false;
+    PyFrame frame;
+  };
+  // On the reading thread: the next frame and where it came from (the source moves on after).
+  Read read_one() {
+    Read r;
+    r.got = source_->next(r.frame.frame);
+    if (r.got) {
+      r.frame.identity = source_->identity();
+      r.frame.index = source_->file_index();
+      r.frame.where = source_->where();
     }
-    pending_warnings_.clear();
+    return r;
+  }
+  void tell() {
+    std::vector<std::string> warnings;
+    {
+      const std::lock_guard lock(told_mutex_);
+      for (auto& note : pending_notes_) notes_.push_back(std::move(note));
+      pending_notes_.clear();
+      warnings.swap(pending_warnings_);
+    }
+    if (warnings.empty()) return;
+    const auto category = py::module_::import("kin").attr("KinWarning");
+    for (const auto& text : warnings) {
+      notes_.push_back(text);
+      if (PyErr_WarnEx(category.ptr(), text.c_str(), 2) != 0) throw py::error_already_set();
+    }
   }
   std::unique_ptr<formats::FrameSource> source_;
   std::string inputs_;
-  std::vector<std::string> notes_, pending_warnings_;
+  bool prefetch_ = true, done_ = false;
+  std::future<Read> ahead_;
+  std::mutex told_mutex_;
+  std::vector<std::string> notes_, pending_notes_, pending_warnings_;
 };
 
 formats::FrameSourceOptions source_options(const std::vector<std::string>& patterns, std::int64_t first,
@@ -102,7 +141,7 @@ formats::Format format_for(const std::string& path, const std::string& format) {
 }  // namespace
 
 void bind_io(py::module_& m) {
-  py::class_<FrameReader>(m, "FrameReader", "The frames of kin.read, one at a time (an iterator).")
+  py::class_<FrameReader, std::unique_ptr<FrameReader>>(m, "FrameReader", "The frames of kin.read, one at a time (an iterator).")
       .def("__iter__", [](py::object self) { return self; })
       .def("__next__", &FrameReader::next)
       .def_property_readonly("notes", &FrameReader::notes,
@@ -113,10 +152,11 @@ void bind_io(py::module_& m) {
   m.def("_read", [](const std::vector<std::string>& patterns, std::int64_t first, std::optional<std::int64_t> last,
                     std::int64_t step, std::int64_t shard_k, std::int64_t shard_n, bool shard_blocks, int dim,
                     const std::vector<std::string>& columns, std::optional<Box> box, const std::string& box_text,
-                    const std::string& box_from, const std::string& periodic, const std::string& inputs) {
-    return FrameReader(source_options(patterns, first, last, step, shard_k, shard_n, shard_blocks, dim, columns, box,
-                                      box_text, box_from, periodic),
-                       inputs);
+                    const std::string& box_from, const std::string& periodic, const std::string& inputs,
+                    bool prefetch) {
+    return std::make_unique<FrameReader>(source_options(patterns, first, last, step, shard_k, shard_n, shard_blocks,
+                                                        dim, columns, box, box_text, box_from, periodic),
+                                         inputs, prefetch);
   });
 
   m.def(

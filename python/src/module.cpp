@@ -10,4 +10,5 @@ PYBIND11_MODULE(_kin, m) {
   kin::python::bind_tables(m);
   kin::python::bind_statistics(m);
   kin::python::bind_shear(m);
+  kin::python::bind_strain(m);
 }

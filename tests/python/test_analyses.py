@@ -116,3 +116,33 @@ def test_block_errors_of_uncorrelated_values_are_the_standard_error():
     assert b["error"] == pytest.approx(1 / np.sqrt(len(values)), rel=0.15)
     assert b["autocorrelation_time"] == pytest.approx(0.5, abs=0.05)
     assert len(b["block_means"]) == 100
+
+
+@pytest.mark.parametrize("options,python", [
+    ([], {}),
+    (["--lag", "2", "--convention", "lammps"], {"lag": 2, "convention": "lammps"}),
+    (["--reference", "0", "--cutoff", "1.6"], {"reference": 0, "cutoff": 1.6}),
+])
+def test_strain_equals_kin_strain(flow2d, tmp_path, options, python):
+    tool("kin-strain", "-q", *options, flow2d, "-o", tmp_path / "s.kinf")
+    strain = kin.Strain(**python)
+    mine = [f for f in kin.read(flow2d) if strain.add(f)]
+    names = ["D2min", "shear_strain", "volumetric_strain", "Fxx", "Fxy", "Fyx", "Fyy", "Exx", "Eyy", "Exy",
+             "strain_neighbours"]
+    assert_columns_equal(mine, frames_of(tmp_path / "s.kinf"), names)
+    assert strain.counts["grains"] == 200 * len(mine)
+
+
+def test_a_uniform_shear_of_a_lattice_has_its_strain_and_no_d2min():
+    # Every grain moved by the affine map x' = x + g y: F = [[1, g], [0, 1]] exactly, D2min 0.
+    g = 0.01
+    x, y = np.meshgrid(np.arange(10.0), np.arange(10.0))
+    r0 = np.column_stack([x.ravel() + 0.5, y.ravel() + 0.5])
+    box = kin.Box([10, 10], periodic=(False, False))
+    frames = [kin.Frame(r, ids=np.arange(100), radii=np.full(100, 0.5), box=box, step=s, time=float(s))
+              for s, r in enumerate([r0, r0 + np.column_stack([g * r0[:, 1], 0 * r0[:, 1]])])]
+    strain = kin.Strain(cutoff=1.5)
+    assert not strain.add(frames[0]) and strain.add(frames[1])
+    inside = frames[1]["strain_neighbours"] >= 2
+    assert np.allclose(frames[1]["Fxy"][inside], g, atol=1e-12) and np.allclose(frames[1]["Fxx"][inside], 1)
+    assert np.allclose(frames[1]["D2min"][inside], 0, atol=1e-20)
