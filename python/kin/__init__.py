@@ -209,9 +209,7 @@ def _number_text(values):
 
 
 class Pdf(Statistic):
-    """Pdf(columns, bins=100, range=None, fits=False, units="raw", diameter=None, density=None, pressure=None)
-
-    kin-pdf: histogram PDFs of columns, with their count, NaN count, mean, standard deviation
+    """kin-pdf: histogram PDFs of columns, with their count, NaN count, mean, standard deviation
     (ddof 0), skewness and Pearson kurtosis (normal = 3) in the header as <column>.<stat>. Rows:
     column, x (bin centre), pdf, count, and with fits the normal and Laplace densities of the same
     mean and standard deviation (the paper's Fig. 2). Without range (lo, hi) each column's bins
@@ -229,9 +227,7 @@ class Pdf(Statistic):
 
 
 class Rev(Statistic):
-    """Rev(columns, widths=None, threshold="0.95", ddof=0, cells="exact", partial=False, diameter=None, split_run=False)
-
-    kin-rev: REV curves <sigma>(W) of columns (the paper's section V): the frames cut into cells
+    """kin-rev: REV curves <sigma>(W) of columns (the paper's section V): the frames cut into cells
     of width W (in d), the standard deviation of each column in each cell, averaged over the cells
     and frames; W0 where the curve reaches each threshold of its value at the largest width.
     widths: a list, or the tools' text with FIRST:LAST:STEP ranges (default "2:40:1"; with exact
@@ -239,7 +235,8 @@ class Rev(Statistic):
     table's widths_cut=). cells="exact" (side W) or "tiled" (round(L/W) per edge); partial keeps the
     strips at the upper edges. d: diameter, else the first frame's. split_run: the frames are a
     part of a run split over shards (the default widths are then not cut to this part's box).
-    NaN values take no part in a cell's standard deviation.
+    The table's sigma is in the column's units. NaN values take no part in a cell's standard
+    deviation.
     """
 
     def __init__(self, columns, widths=None, threshold="0.95", ddof=0, cells="exact", partial=False, diameter=None,
@@ -250,9 +247,7 @@ class Rev(Statistic):
 
 
 class Correlation(Statistic):
-    """Correlation(column, width=1.0, max=None, step=0.5, map=False, grid=0.5, grid_cells=(), diameter=None, split_run=False)
-
-    kin-corr: the spatial correlation of a column (the paper's appendix B): C(D) along y, the
+    """kin-corr: the spatial correlation of a column (the paper's appendix B): C(D) along y, the
     column coarse-grained over `width` d, at separations D = 0, step, ..., max (in d; default 20,
     cut to half the box height), with its length ell in the header; or with map=True the map
     C(dx, dy(, dz)) by FFT on a grid of `grid` d (or grid_cells along the edges) with the lengths
@@ -266,9 +261,7 @@ class Correlation(Statistic):
 
 
 class Zones(Statistic):
-    """Zones(columns, k=2.0)
-
-    kin-zones' report: hot and cold zones (the paper's Fig. 6 j-l) of several columns: the
+    """kin-zones' report: hot and cold zones (the paper's Fig. 6 j-l) of several columns: the
     outliers of each (beyond k standard deviations of the frame's mean) and, per pair of columns,
     the grains that are outliers of both, against what chance gives. NaN values are no outliers.
     """
@@ -279,9 +272,7 @@ class Zones(Statistic):
 
 
 class Msd(Statistic):
-    """Msd(run_frames, max_lag=0, blocks=5, origin="all", fit_from=0.5, drift="remove", dt=None, shard=(1, 1), gdot=None)
-
-    kin-msd: the mean-square nonaffine displacement per component and lag (frames 1..max_lag,
+    """kin-msd: the mean-square nonaffine displacement per component and lag (frames 1..max_lag,
     default half the run's run_frames frames), grains followed by id through periodic and
     Lees-Edwards images, the affine flow taken off each step (gdot: the rate, else the frames'),
     with the non-Gaussian alpha2 and the diffusion coefficients D (half the slope of msd over the
@@ -298,9 +289,7 @@ class Msd(Statistic):
 
 
 class Vacf(Statistic):
-    """Vacf(run_frames, columns=("dvx", "dvy"), max_lag=0, blocks=5, dt=None, shard=(1, 1))
-
-    kin-vacf: the Lagrangian autocorrelation <v(t0) v(t0 + tau)> of columns of grains followed by
+    """kin-vacf: the Lagrangian autocorrelation <v(t0) v(t0 + tau)> of columns of grains followed by
     id, per lag 0..max_lag (default half the run's run_frames frames) over every origin,
     normalised C(tau), and its integrals (Green-Kubo: the diffusion coefficient to compare with
     Msd's D; and the integral time) with errors from blocks of origins. shard as Msd's.

@@ -291,13 +291,24 @@ void bind_statistics(py::module_& m) {
              self.set(std::make_unique<VacfStatistic>(s));
            })
       .def("_load", &PyStatistic::load)
-      .def("add", &PyStatistic::add, py::arg("frame"))
-      .def("merge", &PyStatistic::merge, py::arg("other"))
-      .def("reset", &PyStatistic::reset)
+      .def("add", &PyStatistic::add, py::arg("frame"),
+           "Adds a frame (its columns as they are; the frame is not changed but for Msd, which sets its box's "
+           "shear rate as gdot says). Which frame of which input it is goes into the part record, so that a "
+           "merge refuses a frame it holds already.")
+      .def("merge", &PyStatistic::merge, py::arg("other"),
+           "Adds another part of the run (the same statistic, the same settings, other frames): counts and "
+           "histograms exactly, sums to round-off. Raises kin.Error naming a setting that differs or a frame "
+           "both hold.")
+      .def("reset", &PyStatistic::reset, "Empties it; the settings are kept.")
       .def("_table", [](const PyStatistic& self) { return table_to_python(without_gil([&] { return self.table(); })); })
-      .def("table_text", &PyStatistic::text, py::arg("inputs") = py::none())
+      .def("table_text", &PyStatistic::text, py::arg("inputs") = py::none(),
+           "The tool's table as text, byte for byte: # tool=, # version=, # inputs= (default: the read its "
+           "frames came from, named as the tool names its inputs; 'python' for frames made in Python), then "
+           "the settings, the exact sums, the results and the rows. Raises kin.Error when what was added makes "
+           "no result (a column all NaN).")
       .def("_state", &PyStatistic::state)
-      .def_property_readonly("warnings", &PyStatistic::warnings)
+      .def_property_readonly("warnings", &PyStatistic::warnings,
+                             "What a reader of the result should be told (a W0 its curve never reaches)")
       .def_property_readonly("name", &PyStatistic::name)
       .def_property_readonly("tool", &PyStatistic::tool)
       .def_property_readonly("inputs", &PyStatistic::inputs);
