@@ -19,17 +19,7 @@ xyz=${dump%.dump}.xyz
 [ -f "$xyz" ] || "$build/tools/kin-convert" -q "$dump" "$xyz"
 t=$build/tools
 py="env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE PYTHONPATH=$build/python /usr/bin/python3"
-best() {  # best wall seconds of 3 runs of a shell command line
-  local b="" s e d
-  for _ in 1 2 3; do
-    s=$(date +%s.%N)
-    bash -o pipefail -c "$1" > /dev/null 2>&1
-    e=$(date +%s.%N)
-    d=$(awk -v a="$s" -v b="$e" 'BEGIN { printf "%.3f", b - a }')
-    if [ -z "$b" ] || awk -v d="$d" -v b="$b" 'BEGIN { exit !(d < b) }'; then b=$d; fi
-  done
-  echo "$b"
-}
+. "$(dirname "$0")/timing.sh"
 rss() { /usr/bin/time -f %M bash -c "$1 > /dev/null" 2>&1 | tail -1; }  # peak RSS in KiB
 row() { printf "%s\t%s\t%s\t%s\n" "$1" "$2" "$(awk -v a="$2" -v b="$3" 'BEGIN { printf "%.2f", a / b }')" "$4"; }
 out=$results/python.tsv

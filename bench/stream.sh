@@ -13,17 +13,7 @@ mkdir -p "$data" "$results"
 dump=$data/traj_${n}x${frames}.dump
 [ -f "$dump" ] || "$build/bench/bench_make_trajectory" "$n" "$frames" "$dump"
 t=$build/tools
-best() {  # best wall seconds of 3 runs of a shell command line
-  local b="" s e d
-  for _ in 1 2 3; do
-    s=$(date +%s.%N)
-    bash -o pipefail -c "$1" > /dev/null 2>&1
-    e=$(date +%s.%N)
-    d=$(awk -v a="$s" -v b="$e" 'BEGIN { printf "%.3f", b - a }')
-    if [ -z "$b" ] || awk -v d="$d" -v b="$b" 'BEGIN { exit !(d < b) }'; then b=$d; fi
-  done
-  echo "$b"
-}
+. "$(dirname "$0")/timing.sh"
 out=$results/stream.tsv
 {
   echo "# tool=bench/stream.sh n=$n frames=$frames date=$(date -u +%FT%TZ)"

@@ -57,7 +57,9 @@ class FrameReader {
     tell();
     return notes_;
   }
-  std::int64_t count() const { return without_gil([&] { return source_->count_selected(); }); }
+  std::int64_t count() const {
+    return without_gil([&] { return source_->count_selected(); });
+  }
   const std::vector<std::string>& paths() const { return source_->paths(); }
 
  private:
@@ -141,7 +143,8 @@ formats::Format format_for(const std::string& path, const std::string& format) {
 }  // namespace
 
 void bind_io(py::module_& m) {
-  py::class_<FrameReader, std::unique_ptr<FrameReader>>(m, "FrameReader", "The frames of kin.read, one at a time (an iterator).")
+  py::class_<FrameReader, std::unique_ptr<FrameReader>>(m, "FrameReader",
+                                                        "The frames of kin.read, one at a time (an iterator).")
       .def("__iter__", [](py::object self) { return self; })
       .def("__next__", &FrameReader::next)
       .def_property_readonly("notes", &FrameReader::notes,
@@ -149,15 +152,15 @@ void bind_io(py::module_& m) {
       .def_property_readonly("paths", &FrameReader::paths, "The inputs in the order they are read")
       .def("count", &FrameReader::count, "How many frames the selection holds (a first pass of skips)");
 
-  m.def("_read", [](const std::vector<std::string>& patterns, std::int64_t first, std::optional<std::int64_t> last,
-                    std::int64_t step, std::int64_t shard_k, std::int64_t shard_n, bool shard_blocks, int dim,
-                    const std::vector<std::string>& columns, std::optional<Box> box, const std::string& box_text,
-                    const std::string& box_from, const std::string& periodic, const std::string& inputs,
-                    bool prefetch) {
-    return std::make_unique<FrameReader>(source_options(patterns, first, last, step, shard_k, shard_n, shard_blocks,
-                                                        dim, columns, box, box_text, box_from, periodic),
-                                         inputs, prefetch);
-  });
+  m.def(
+      "_read", [](const std::vector<std::string>& patterns, std::int64_t first, std::optional<std::int64_t> last,
+                  std::int64_t step, std::int64_t shard_k, std::int64_t shard_n, bool shard_blocks, int dim,
+                  const std::vector<std::string>& columns, std::optional<Box> box, const std::string& box_text,
+                  const std::string& box_from, const std::string& periodic, const std::string& inputs, bool prefetch) {
+        return std::make_unique<FrameReader>(source_options(patterns, first, last, step, shard_k, shard_n, shard_blocks,
+                                                            dim, columns, box, box_text, box_from, periodic),
+                                             inputs, prefetch);
+      });
 
   m.def(
       "_write",

@@ -1,12 +1,13 @@
 // kin.Strain: kin-strain's local deformation over a lag or since a reference frame (F, D2min,
 // strain; kin/strain.hpp), frames given in time order, each that has its reference getting the
 // columns.
+#include "kin/strain.hpp"
+
 #include <cmath>
 #include <memory>
 
 #include "bindings.hpp"
 #include "kin/error.hpp"
-#include "kin/strain.hpp"
 
 namespace kin::python {
 
@@ -66,7 +67,8 @@ class PyStrain {
 }  // namespace
 
 void bind_strain(py::module_& m) {
-  py::class_<PyStrain>(m, "Strain", R"(Strain(lag=1, reference=None, convention="ovito", cutoff=None, diameter=None, min_neighbours=0,
+  py::class_<PyStrain>(
+      m, "Strain", R"(Strain(lag=1, reference=None, convention="ovito", cutoff=None, diameter=None, min_neighbours=0,
 min_eigen_ratio=1e-3, dt=None, gdot=None)
 
 kin-strain: each grain's local deformation between a reference frame and this one, for frames
