@@ -24,6 +24,7 @@ kin_library(kin EXPORT_NAME kin SOURCES
   src/settings_text.cpp
   src/statistic.cpp
   src/statistics/correlation.cpp
+  src/statistics/lag_settings.cpp
   src/statistics/msd.cpp
   src/statistics/pdf.cpp
   src/statistics/rev.cpp

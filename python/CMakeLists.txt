@@ -3,7 +3,9 @@
 # into Debian's interpreter's site folder under the prefix (lib/python3.X/dist-packages).
 
 set(kin_python_dir ${CMAKE_BINARY_DIR}/python/kin)
-pybind11_add_module(kin_python MODULE
+# NO_EXTRAS: without pybind11's link-time optimisation (the library code the module calls is in
+# kin's static libraries, built without it; it made the link serial and slow).
+pybind11_add_module(kin_python MODULE NO_EXTRAS
   src/analyses.cpp
   src/errors.cpp
   src/frames.cpp

@@ -61,11 +61,8 @@ void require_positive(const char* setting, double v) {
 LagSettings lag_settings(std::int64_t max_lag, std::int64_t run_frames, int blocks, std::optional<double> dt,
                          std::pair<std::int64_t, std::int64_t> shard) {
   if (run_frames < 2) throw UsageError("run_frames: the run's frame count, at least 2");
-  if (max_lag == 0) max_lag = run_frames / 2;
-  if (max_lag < 1 || max_lag >= run_frames) {
-    throw UsageError("max_lag " + std::to_string(max_lag) + " is not shorter than the run (" +
-                     std::to_string(run_frames) + " frames)");
-  }
+  if (max_lag < 0) throw UsageError("max_lag: a number of frames (0: half the run)");
+  max_lag = run_max_lag(max_lag, run_frames);
   if (blocks < 1) throw UsageError("blocks must be at least 1");
   if (dt) require_positive("dt", *dt);
   if (shard.second < 1 || shard.first < 1 || shard.first > shard.second) {

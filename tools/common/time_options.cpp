@@ -3,6 +3,7 @@
 #include <string>
 
 #include "kin/error.hpp"
+#include "kin/statistics/lag_settings.hpp"
 
 namespace kin::tools {
 
@@ -24,12 +25,7 @@ TimeRun open_time_run(const CLI::App& app, FrameInput& input, const TimeOptions&
   input.shard = {};
   FrameSource source = open_frames(app, input);
   const std::int64_t frames = source.count_selected();
-  const std::int64_t max_lag = o.max_lag > 0 ? o.max_lag : frames / 2;
-  if (max_lag >= frames) {
-    throw UsageError("--max-lag " + std::to_string(max_lag) + " is not shorter than the run (" +
-                     std::to_string(frames) + " frames)");
-  }
-  return {std::move(source), origins, frames, max_lag};
+  return {std::move(source), origins, frames, run_max_lag(o.max_lag, frames)};
 }
 
 }  // namespace kin::tools

@@ -4,6 +4,7 @@
 // a shard takes, and the time between frames where the frames carry none.
 #include <cstdint>
 #include <optional>
+#include <string>
 
 namespace kin {
 
@@ -14,5 +15,10 @@ struct LagSettings {
   std::int64_t shard_k = 1, shard_n = 1;  // the origins o with o % shard_n == shard_k - 1
   std::optional<double> dt;               // the time between frames, for frames that carry none
 };
+
+// The longest lag of a run of `frames` frames: the one asked for (0: half the frames, the
+// default of kin-msd and kin-vacf). Throws kin::UsageError "--max-lag N is not shorter than the
+// run (F frames)" when it is not.
+std::int64_t run_max_lag(std::int64_t asked, std::int64_t frames);
 
 }  // namespace kin

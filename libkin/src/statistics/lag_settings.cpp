@@ -1,0 +1,16 @@
+#include "kin/statistics/lag_settings.hpp"
+
+#include "kin/error.hpp"
+
+namespace kin {
+
+std::int64_t run_max_lag(std::int64_t asked, std::int64_t frames) {
+  const std::int64_t max_lag = asked > 0 ? asked : frames / 2;
+  if (max_lag >= frames) {
+    throw UsageError("--max-lag " + std::to_string(max_lag) + " is not shorter than the run (" +
+                     std::to_string(frames) + " frames)");
+  }
+  return max_lag;
+}
+
+}  // namespace kin
