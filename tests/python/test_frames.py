@@ -134,3 +134,20 @@ def test_an_analysis_error_is_a_kin_error_with_the_tools_message(flow2d):
     with pytest.raises(kin.Error) as e:
         pdf.add(next(kin.read(flow2d)))
     assert str(e.value) == tool_error("kin-pdf", "-c", "nothing", flow2d)
+
+
+def test_the_read_only_formats_read_as_the_tools_read_them(flow2d, tmp_path):
+    # MercuryDPM's .data (format 8 of a 2D run: x y vx vy r angle omega_z species), and a kin table.
+    data = tmp_path / "run.data"
+    data.write_text("2 0.5 -1 0 9 5 \n1.25 2.5 0.1 -0.2 0.5 0.3 0.75 0\n7 4.5 -0.3 0.4 0.45 1.2 -2 1\n"
+                    "2 1 -1 0 9 5 \n1.5 2.25 0.2 -0.1 0.5 0.4 0.5 0\n6.5 4 -0.2 0.3 0.45 1.3 -1.5 1\n")
+    (tmp_path / "pairs.tsv").write_bytes(tool("kin-pairs", "-q", "--cutoff", "1.1", flow2d))
+    for path in (data, tmp_path / "pairs.tsv"):
+        tool("kin-convert", "-q", path, tmp_path / "cli.kinf")
+        mine, theirs = list(kin.read(str(path))), list(kin.read(str(tmp_path / "cli.kinf")))
+        assert len(mine) == len(theirs) > 0
+        for a, b in zip(mine, theirs):
+            assert a == b
+            assert a.time == b.time or (np.isnan(a.time) and np.isnan(b.time))
+    frame = next(kin.read(str(data)))
+    assert frame.dim == 2 and frame.time == 0.5 and list(frame["x"]) == [1.25, 7.0]
