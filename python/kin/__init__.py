@@ -185,7 +185,9 @@ def _statistic_name(text):
 
 
 def _kinds():
-    return {"pdf": Pdf, "rev": Rev, "correlation": Correlation, "zones": Zones, "msd": Msd, "vacf": Vacf}
+    # Each class names the kind of the registry it makes ("# statistic=" of its table); a kind
+    # without a class of its own comes back as a Statistic, which does all the same but __init__.
+    return {cls.kind: cls for cls in Statistic.__subclasses__()}
 
 
 def read_statistic(path):
@@ -219,6 +221,8 @@ class Pdf(Statistic):
     density and pressure metadata). NaN values are counted apart and take no part.
     """
 
+    kind = "pdf"
+
     def __init__(self, columns, bins=100, range=None, fits=False, units="raw", diameter=None, density=None,
                  pressure=None):
         super().__init__()
@@ -239,6 +243,8 @@ class Rev(Statistic):
     deviation.
     """
 
+    kind = "rev"
+
     def __init__(self, columns, widths=None, threshold="0.95", ddof=0, cells="exact", partial=False, diameter=None,
                  split_run=False):
         super().__init__()
@@ -254,6 +260,8 @@ class Correlation(Statistic):
     along each axis. d: diameter, else the first frame's. Parts of a run merge exactly.
     """
 
+    kind = "correlation"
+
     def __init__(self, column, width=1.0, max=None, step=0.5, map=False, grid=0.5, grid_cells=(), diameter=None,
                  split_run=False):
         super().__init__()
@@ -265,6 +273,8 @@ class Zones(Statistic):
     outliers of each (beyond k standard deviations of the frame's mean) and, per pair of columns,
     the grains that are outliers of both, against what chance gives. NaN values are no outliers.
     """
+
+    kind = "zones"
 
     def __init__(self, columns, k=2.0):
         super().__init__()
@@ -282,6 +292,8 @@ class Msd(Statistic):
     origins; give it every frame of the run. Pairs a frame lacks the grain of take no part.
     """
 
+    kind = "msd"
+
     def __init__(self, run_frames, max_lag=0, blocks=5, origin="all", fit_from=0.5, drift="remove", dt=None,
                  shard=(1, 1), gdot=None):
         super().__init__()
@@ -294,6 +306,8 @@ class Vacf(Statistic):
     normalised C(tau), and its integrals (Green-Kubo: the diffusion coefficient to compare with
     Msd's D; and the integral time) with errors from blocks of origins. shard as Msd's.
     """
+
+    kind = "vacf"
 
     def __init__(self, run_frames, columns=("dvx", "dvy"), max_lag=0, blocks=5, dt=None, shard=(1, 1)):
         super().__init__()
