@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   kin::tools::declare_stdout(app);
   return kin::tools::run(app, argc, argv, [&] {
     input.columns = {"id"};
+    if (gdot.value == "auto") input.columns.push_back("vx");  // the fit of vx against y
     auto run = kin::tools::open_time_run(app, input, time);
     kin::MsdSettings settings;
     settings.max_lag = run.max_lag, settings.run_frames = run.frames, settings.blocks = time.blocks;

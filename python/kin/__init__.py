@@ -284,7 +284,8 @@ class Zones(Statistic):
 class Msd(Statistic):
     """kin-msd: the mean-square nonaffine displacement per component and lag (frames 1..max_lag,
     default half the run's run_frames frames), grains followed by id through periodic and
-    Lees-Edwards images, the affine flow taken off each step (gdot: the rate, else the frames'),
+    Lees-Edwards images, the affine flow taken off each step (gdot: the rate, "auto" (fitted
+    in each frame), else the frames'),
     with the non-Gaussian alpha2 and the diffusion coefficients D (half the slope of msd over the
     lags from fit_from max_lag on, errors from `blocks` blocks of origins). origin="first":
     LAMMPS's compute msd. drift="keep": the flow's drift is not taken off (LAMMPS, MDAnalysis).

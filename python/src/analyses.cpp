@@ -18,23 +18,6 @@ namespace kin::python {
 
 namespace {
 
-// gdot: None (the frame's Lees-Edwards rate), a number, or "auto" (a fit of vx against y).
-ShearRateChoice shear_rate_choice(const py::object& gdot, bool required) {
-  ShearRateChoice choice{.given = std::nullopt, .fit = false, .required = required};
-  if (gdot.is_none()) return choice;
-  if (py::isinstance<py::str>(gdot)) {
-    if (gdot.cast<std::string>() != "auto") {
-      throw UsageError("gdot: '" + gdot.cast<std::string>() + "' is neither a finite number nor 'auto'");
-    }
-    choice.fit = true;
-    return choice;
-  }
-  const double v = gdot.cast<double>();
-  if (!std::isfinite(v)) throw UsageError("gdot: " + format_number(v) + " is not a finite number");
-  choice.given = v;
-  return choice;
-}
-
 double resolve_rate(PyFrame& f, const py::object& gdot, bool required) {
   const auto choice = shear_rate_choice(gdot, required);
   const Resolved rate = without_gil([&] { return resolve_shear_rate(f.frame, choice); });
@@ -84,6 +67,22 @@ py::dict fit_dict(const PowerLawFit& fit) {
 }
 
 }  // namespace
+
+ShearRateChoice shear_rate_choice(const py::object& gdot, bool required) {
+  ShearRateChoice choice{.given = std::nullopt, .fit = false, .required = required};
+  if (gdot.is_none()) return choice;
+  if (py::isinstance<py::str>(gdot)) {
+    if (gdot.cast<std::string>() != "auto") {
+      throw UsageError("gdot: '" + gdot.cast<std::string>() + "' is neither a finite number nor 'auto'");
+    }
+    choice.fit = true;
+    return choice;
+  }
+  const double v = gdot.cast<double>();
+  if (!std::isfinite(v)) throw UsageError("gdot: " + format_number(v) + " is not a finite number");
+  choice.given = v;
+  return choice;
+}
 
 void bind_analyses(py::module_& m) {
   m.def(

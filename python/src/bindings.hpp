@@ -37,6 +37,10 @@ void bind_statistics(py::module_& m);
 void bind_shear(py::module_& m);
 void bind_strain(py::module_& m);
 
+// The tools' --gdot as Python gives it: None (the frame's Lees-Edwards rate), a number, or
+// "auto" (a least-squares fit of vx against y in each frame).
+ShearRateChoice shear_rate_choice(const py::object& gdot, bool required);
+
 // A table as Python builds a DataFrame of it: (metadata as [(key, value)], [(name, type,
 // values)]), real and integer columns as numpy arrays, text ones as lists.
 py::tuple table_to_python(const Table& table);

@@ -96,7 +96,7 @@ class PyStatistic {
     Statistic& s = get();
     about_frame(f, [&] {
       if (auto* msd = dynamic_cast<MsdStatistic*>(&s)) {
-        resolve_shear_rate(f.frame, {.given = gdot_, .fit = false, .required = false});
+        resolve_shear_rate(f.frame, gdot_);
         return without_gil([&] { add_timed(*msd, f); });
       }
       if (auto* vacf = dynamic_cast<VacfStatistic*>(&s)) return without_gil([&] { add_timed(*vacf, f); });
@@ -158,7 +158,7 @@ class PyStatistic {
   std::string name() const { return std::string(get().name()); }
   std::string tool() const { return tool_; }
   std::string inputs() const { return inputs_; }
-  void set_gdot(std::optional<double> gdot) { gdot_ = gdot; }
+  void set_gdot(ShearRateChoice gdot) { gdot_ = gdot; }
 
  private:
   template <class S>
@@ -172,7 +172,7 @@ class PyStatistic {
   std::unique_ptr<Statistic> statistic_;
   std::string tool_, inputs_;
   bool anonymous_ = false;
-  std::optional<double> gdot_;
+  ShearRateChoice gdot_;
 };
 
 }  // namespace
@@ -267,7 +267,7 @@ void bind_statistics(py::module_& m) {
       .def("_msd",
            [](PyStatistic& self, std::int64_t max_lag, std::int64_t run_frames, int blocks, const std::string& origin,
               double fit_from, const std::string& drift, std::optional<double> dt,
-              std::pair<std::int64_t, std::int64_t> shard, std::optional<double> gdot) {
+              std::pair<std::int64_t, std::int64_t> shard, const py::object& gdot) {
              if (origin != "all" && origin != "first") throw UsageError("origin: all or first");
              if (drift != "remove" && drift != "keep") throw UsageError("drift: remove or keep");
              if (!(fit_from >= 0.0 && fit_from <= 0.99)) throw UsageError("fit_from must be in [0, 0.99]");
@@ -277,7 +277,7 @@ void bind_statistics(py::module_& m) {
              s.fit_from = fit_from;
              s.remove_drift = drift == "remove";
              self.set(std::make_unique<MsdStatistic>(s));
-             self.set_gdot(gdot);
+             self.set_gdot(shear_rate_choice(gdot, false));
            })
       .def("_vacf",
            [](PyStatistic& self, const std::vector<std::string>& columns, std::int64_t max_lag, std::int64_t run_frames,

@@ -17,8 +17,12 @@ class PyStrain {
  public:
   PyStrain(std::int64_t lag, std::optional<std::int64_t> reference, const std::string& convention,
            std::optional<double> cutoff, std::optional<double> diameter, int min_neighbours, double min_eigen_ratio,
-           std::optional<double> dt, std::optional<double> gdot)
-      : reference_{lag, reference}, cutoff_(cutoff), diameter_(diameter), dt_(dt), gdot_(gdot) {
+           std::optional<double> dt, const py::object& gdot)
+      : reference_{lag, reference},
+        cutoff_(cutoff),
+        diameter_(diameter),
+        dt_(dt),
+        gdot_(shear_rate_choice(gdot, false)) {
     const auto c = parse_strain_convention(convention);
     if (!c) throw UsageError("convention: ovito or lammps");
     if (lag < 1) throw UsageError("lag must be at least 1");
@@ -32,7 +36,7 @@ class PyStrain {
   }
 
   bool add(PyFrame& f) {
-    resolve_shear_rate(f.frame, {.given = gdot_, .fit = false, .required = false});
+    resolve_shear_rate(f.frame, gdot_);
     if (!strain_) {
       // As kin-strain: the cutoff from the first frame (2 d unless given), then kept.
       options_.cutoff = resolve_cutoff(f.frame, cutoff_, diameter_).value;
@@ -59,7 +63,8 @@ class PyStrain {
  private:
   StrainOptions options_;
   StrainReference reference_;
-  std::optional<double> cutoff_, diameter_, dt_, gdot_;
+  std::optional<double> cutoff_, diameter_, dt_;
+  ShearRateChoice gdot_;
   std::optional<AtomicStrain> strain_;
   StrainCounts total_;
 };
@@ -78,12 +83,12 @@ neighbours closer than the cutoff (default 2 d of the first frame) best from the
 shear_strain and volumetric_strain, as columns D2min shear_strain volumetric_strain, Fxx Fxy Fyx
 Fyy (3D: all nine), Exx Eyy Exy (3D: and Ezz Exz Eyz) and strain_neighbours. The reference is
 `lag` frames before, or the fixed frame `reference` (an index from 0). Grains are followed by id
-through periodic and Lees-Edwards images (gdot: the rate, else the frames'). convention "ovito"
+through periodic and Lees-Edwards images (gdot: the rate, "auto" (fitted), else the frames'). convention "ovito"
 (OVITO's Atomic Strain) or "lammps" (fix nonaffine/displacement). NaN where OVITO and LAMMPS write
 0: a grain not in the reference frame, with fewer than min_neighbours neighbours (0: the
 dimension), or V near singular; counted in counts.)")
       .def(py::init<std::int64_t, std::optional<std::int64_t>, const std::string&, std::optional<double>,
-                    std::optional<double>, int, double, std::optional<double>, std::optional<double>>(),
+                    std::optional<double>, int, double, std::optional<double>, const py::object&>(),
            py::arg("lag") = 1, py::arg("reference") = py::none(), py::arg("convention") = "ovito",
            py::arg("cutoff") = py::none(), py::arg("diameter") = py::none(),
            py::arg("min_neighbours") = StrainOptions{}.min_neighbours,

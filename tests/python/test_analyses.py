@@ -122,6 +122,7 @@ def test_block_errors_of_uncorrelated_values_are_the_standard_error():
     ([], {}),
     (["--lag", "2", "--convention", "lammps"], {"lag": 2, "convention": "lammps"}),
     (["--reference", "0", "--cutoff", "1.6"], {"reference": 0, "cutoff": 1.6}),
+    (["--gdot", "auto"], {"gdot": "auto"}),
 ])
 def test_strain_equals_kin_strain(flow2d, tmp_path, options, python):
     tool("kin-strain", "-q", *options, flow2d, "-o", tmp_path / "s.kinf")

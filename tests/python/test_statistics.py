@@ -47,6 +47,8 @@ CASES = [
      lambda: kin.Correlation("dvy", map=True, grid=1, max=5), "na"),
     ("kin-vacf", [], lambda: kin.Vacf(3, max_lag=1), "na"),
     ("kin-msd", ["--max-lag", "2", "--blocks", "1"], lambda: kin.Msd(3, max_lag=2, blocks=1), "flow"),
+    ("kin-msd", ["--gdot", "auto", "--origin", "first", "--drift", "keep"],
+     lambda: kin.Msd(3, gdot="auto", origin="first", drift="keep"), "flow"),
 ]
 
 
