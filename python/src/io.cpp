@@ -57,16 +57,26 @@ class FrameReader {
     tell();
     return notes_;
   }
-  std::int64_t count() const {
-    return without_gil([&] { return source_->count_selected(); });
+  // (After the frame being read ahead: until it is read, the source is the reading thread's.)
+  std::int64_t count() {
+    return without_gil([&] {
+      wait_for_ahead();
+      return source_->count_selected();
+    });
   }
-  const std::vector<std::string>& paths() const { return source_->paths(); }
+  const std::vector<std::string>& paths() {
+    without_gil([&] { wait_for_ahead(); });
+    return source_->paths();
+  }
 
  private:
   struct Read {
     bool got = false;
     PyFrame frame;
   };
+  void wait_for_ahead() {
+    if (ahead_.valid()) ahead_.wait();
+  }
   // On the reading thread: the next frame and where it came from (the source moves on after).
   Read read_one() {
     Read r;

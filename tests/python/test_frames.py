@@ -151,3 +151,11 @@ def test_the_read_only_formats_read_as_the_tools_read_them(flow2d, tmp_path):
             assert a.time == b.time or (np.isnan(a.time) and np.isnan(b.time))
     frame = next(kin.read(str(data)))
     assert frame.dim == 2 and frame.time == 0.5 and list(frame["x"]) == [1.25, 7.0]
+
+
+def test_a_reader_counts_its_frames_while_one_is_read_ahead(flow2d):
+    reader = kin.read(flow2d)
+    first = next(reader)
+    assert reader.count() == 3 and reader.paths == [flow2d]
+    rest = list(reader)
+    assert [f.step for f in [first] + rest] == [f.step for f in kin.read(flow2d, prefetch=False)]
