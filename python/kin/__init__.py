@@ -18,6 +18,7 @@ kin.UsageError for a request that is wrong; kin.FileError (also an OSError) for 
 would not open. Nothing is printed: what a tool says on stderr is in reader.notes,
 frame.resolved, statistic.warnings, and kin.KinWarning warnings.
 """
+import functools as _functools
 import glob as _glob
 import os as _os
 
@@ -163,11 +164,31 @@ class Statistic(_kin._Statistic):
         out.merge(other)
         return out
 
+    def __init_subclass__(cls, **kwargs):
+        # Each class remembers the settings it was made with: the table of a statistic that has
+        # seen no frame does not hold them all (a REV table's widths are its rows), so such a
+        # statistic, sent to a worker, is made again from them.
+        super().__init_subclass__(**kwargs)
+        init = cls.__init__
+
+        @_functools.wraps(init)
+        def remembering(self, *args, **settings):
+            init(self, *args, **settings)
+            self._made_with = (args, settings)
+
+        cls.__init__ = remembering
+
     def __reduce__(self):
+        if self._empty and hasattr(self, "_made_with"):
+            return (_made_again, (type(self), *self._made_with))
         return (_from_state, (self._state(),))
 
     def __repr__(self):
         return f"<kin.{type(self).__name__} ({self.tool})>"
+
+
+def _made_again(cls, args, settings):
+    return cls(*args, **settings)
 
 
 def _from_state(text):
@@ -193,13 +214,12 @@ def _kinds():
 def read_statistic(path):
     """read_statistic(path) -> Statistic: the statistic a kin table holds (any tool's, any kind the
     registry knows), to merge more into or to read its results."""
-    with open(path, "rb") as f:
-        return _from_state(f.read().decode())
+    return _from_state(_kin._table_text_of(str(path)))
 
 
 def _names(columns):
-    return [columns] if isinstance(columns, str) and "," not in columns else (
-        columns.split(",") if isinstance(columns, str) else list(columns))
+    # "a,b" as the tools take it, or a list; kin checks the names (none empty, none twice).
+    return columns.split(",") if isinstance(columns, str) else list(columns)
 
 
 def _number_text(values):

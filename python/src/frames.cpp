@@ -17,9 +17,10 @@ namespace {
 
 py::array_t<double> vec3(const Vec3& v) { return py::array_t<double>(3, v.data()); }
 
-Vec3 to_vec3(const std::vector<double>& v, const char* what) {
+// 2 or 3 numbers; a 2D box's third is `third` (its lengths' 1, its lo's 0).
+Vec3 to_vec3(const std::vector<double>& v, const char* what, double third) {
   if (v.size() != 2 && v.size() != 3) throw UsageError(std::string(what) + " takes 2 or 3 numbers");
-  return {v[0], v[1], v.size() == 3 ? v[2] : 1.0};
+  return {v[0], v[1], v.size() == 3 ? v[2] : third};
 }
 
 // A view of a column's memory, owned by `owner` (the Python frame or table holding it).
@@ -74,9 +75,10 @@ void set_column(PyFrame& f, const std::string& name, py::handle values) {
   }
 }
 
-py::array_t<double> rows(py::handle values, std::size_t n, const char* what) {
+// An (N, 2) or (N, 3) array of numbers, N the grains (any N when n is not given).
+py::array_t<double> rows(py::handle values, std::optional<std::size_t> n, const char* what) {
   auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values);
-  if (!a || a.ndim() != 2 || static_cast<std::size_t>(a.shape(0)) != n || a.shape(1) < 2 || a.shape(1) > 3) {
+  if (!a || a.ndim() != 2 || (n && static_cast<std::size_t>(a.shape(0)) != *n) || a.shape(1) < 2 || a.shape(1) > 3) {
     throw UsageError(std::string(what) + ": give an array of shape (N, 2) or (N, 3), N the grains");
   }
   return a;
@@ -107,9 +109,8 @@ void set_metadata(Frame& frame, const py::dict& values) {
 Box make_box(const std::vector<double>& lengths, std::optional<std::vector<double>> lo, double xy, double xz, double yz,
              std::optional<std::vector<bool>> periodic, std::optional<double> shear_rate) {
   Box box;
-  box.lengths = to_vec3(lengths, "lengths");
-  if (lo) box.lo = to_vec3(*lo, "lo");
-  if (lo && lo->size() == 2) box.lo[2] = 0.0;
+  box.lengths = to_vec3(lengths, "lengths", 1.0);
+  if (lo) box.lo = to_vec3(*lo, "lo", 0.0);
   box.xy = xy, box.xz = xz, box.yz = yz;
   if (periodic) {
     if (periodic->size() != 2 && periodic->size() != 3) throw UsageError("periodic takes 2 or 3 booleans");
@@ -136,10 +137,10 @@ in the frames' units.)")
            "2 lengths for a 2D box (Lz 1); a shear_rate makes it a Lees-Edwards box.")
       .def_property(
           "lo", [](const Box& b) { return vec3(b.lo); },
-          [](Box& b, const std::vector<double>& v) { b.lo = to_vec3(v, "lo"); })
+          [](Box& b, const std::vector<double>& v) { b.lo = to_vec3(v, "lo", 0.0); })
       .def_property(
           "lengths", [](const Box& b) { return vec3(b.lengths); },
-          [](Box& b, const std::vector<double>& v) { b.lengths = to_vec3(v, "lengths"); })
+          [](Box& b, const std::vector<double>& v) { b.lengths = to_vec3(v, "lengths", 1.0); })
       .def_property_readonly("hi", [](const Box& b) { return vec3(b.hi()); })
       .def_readwrite("xy", &Box::xy)
       .def_readwrite("xz", &Box::xz)
@@ -189,10 +190,8 @@ treats one.)")
                        std::optional<Box> box, std::optional<int> dim, std::int64_t step, double time,
                        std::optional<py::dict> metadata) {
              auto f = std::make_unique<PyFrame>();
-             auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(positions);
-             if (!a || a.ndim() != 2) throw UsageError("positions: give an array of shape (N, 2) or (N, 3)");
-             const auto n = static_cast<std::size_t>(a.shape(0));
-             const auto p = rows(positions, n, "positions");
+             const auto p = rows(positions, std::nullopt, "positions");
+             const auto n = static_cast<std::size_t>(p.shape(0));
              f->frame.dim = dim.value_or(static_cast<int>(p.shape(1)));
              if (f->frame.dim != 2 && f->frame.dim != 3) throw UsageError("dim must be 2 or 3");
              if (!box) throw UsageError("give the frame's box: box=kin.Box(lengths, periodic=..., shear_rate=...)");

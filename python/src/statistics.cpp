@@ -113,6 +113,7 @@ class PyStatistic {
         s.set_part(std::move(part));
       }
     });
+    empty_ = false;
     if (inputs_.empty()) {
       inputs_ = f.inputs;
     } else if (inputs_ != f.inputs) {
@@ -122,6 +123,7 @@ class PyStatistic {
 
   void merge(const PyStatistic& other) {
     get().merge(other.get());
+    empty_ = empty_ && other.empty_;
     if (inputs_.empty()) inputs_ = other.inputs_;
     anonymous_ = anonymous_ || other.anonymous_;
   }
@@ -129,6 +131,7 @@ class PyStatistic {
     get().reset();
     get().set_part(std::nullopt);
     anonymous_ = false;
+    empty_ = true;
     inputs_.clear();
   }
   Table table() const {
@@ -151,6 +154,7 @@ class PyStatistic {
   void load(const std::string& text) {
     const Table t = formats::read_table_from_memory(text, "a pickled statistic");
     set(read_statistic(t));
+    empty_ = false;
     const std::string* inputs = t.meta.find("inputs");
     inputs_ = inputs != nullptr ? *inputs : "";
   }
@@ -158,6 +162,7 @@ class PyStatistic {
   std::string name() const { return std::string(get().name()); }
   std::string tool() const { return tool_; }
   std::string inputs() const { return inputs_; }
+  bool empty() const { return empty_; }
   void set_gdot(ShearRateChoice gdot) { gdot_ = gdot; }
 
  private:
@@ -172,6 +177,7 @@ class PyStatistic {
   std::unique_ptr<Statistic> statistic_;
   std::string tool_, inputs_;
   bool anonymous_ = false;
+  bool empty_ = true;  // nothing added or merged since it was made or reset
   ShearRateChoice gdot_;
 };
 
@@ -308,7 +314,8 @@ void bind_statistics(py::module_& m) {
                              "What a reader of the result should be told (a W0 its curve never reaches)")
       .def_property_readonly("name", &PyStatistic::name)
       .def_property_readonly("tool", &PyStatistic::tool)
-      .def_property_readonly("inputs", &PyStatistic::inputs);
+      .def_property_readonly("inputs", &PyStatistic::inputs)
+      .def_property_readonly("_empty", &PyStatistic::empty);
 
   m.def("_write_text", [](const std::string& path, const std::string& text) {
     without_gil([&] { formats::write_file_atomically(path, text); });

@@ -35,11 +35,11 @@ void bind_tables(py::module_& m) {
       [](const std::string& path) { return table_to_python(without_gil([&] { return formats::read_table(path); })); },
       py::arg("path"));
   m.def(
-      "_read_table_text",
-      [](const std::string& text, const std::string& name) {
-        return table_to_python(formats::read_table_from_memory(text, name));
+      "_table_text_of",
+      [](const std::string& path) {
+        return formats::table_text(without_gil([&] { return formats::read_table(path); }));
       },
-      py::arg("text"), py::arg("name") = "table");
+      py::arg("path"), "A kin table's text as kin writes it (gzip and zstd read by their magic)");
 }
 
 }  // namespace kin::python

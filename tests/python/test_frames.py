@@ -126,7 +126,6 @@ def test_a_malformed_file_is_a_value_error_naming_its_line(flow2d, tmp_path):
 
 def test_an_analysis_error_is_a_kin_error_with_the_tools_message(flow2d):
     frame = next(kin.read(flow2d))
-    frame.box.xy = 0.0
     with pytest.raises(kin.Error) as e:
         kin.gradient(frame, cutoff=-1.0)
     assert isinstance(e.value, kin.UsageError)

@@ -111,7 +111,8 @@ def test_a_statistic_pickles_as_its_table_empty_or_not(gradients):
     table_of(rev, gradients)
     back = pickle.loads(pickle.dumps(rev))
     assert type(back) is kin.Rev and back.table_text() == rev.table_text()
-    empty.reset()
+    # An empty one sent to a worker takes frames there as if it had never left.
+    assert table_of(empty, gradients) == rev.table_text()
 
 
 def test_reset_empties_a_statistic_and_keeps_its_settings(gradients):
@@ -135,6 +136,10 @@ def test_a_table_is_a_dataframe_with_its_header_in_attrs(nonaffine):
     back = kin.read_table(path)
     assert back.equals(t) and back.attrs["dvy.std"] == t.attrs["dvy.std"]
     assert type(kin.read_statistic(path)) is kin.Pdf
+    import gzip
+    with open(path, "rb") as f, gzip.open(path + ".gz", "wb") as g:
+        g.write(f.read())
+    assert kin.read_statistic(path + ".gz").table_text() == text
 
 
 def test_uncorrelated_gaussian_velocities_have_kurtosis_3_and_a_pair_std_of_sqrt_2(tmp_path):

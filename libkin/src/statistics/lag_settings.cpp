@@ -1,5 +1,7 @@
 #include "kin/statistics/lag_settings.hpp"
 
+#include <string>
+
 #include "kin/error.hpp"
 
 namespace kin {

@@ -10,25 +10,9 @@
 #include "kin/defaults.hpp"
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
+#include "kin/settings_text.hpp"
 
 namespace kin {
-
-namespace {
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const auto comma = text.find(',', start);
-    const auto item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!item.empty()) out.push_back(item);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-}  // namespace
 
 RevStatistic::RevStatistic(RevSettings settings) : settings_(std::move(settings)) { cells_ = cells_text(); }
 
@@ -211,7 +195,7 @@ std::unique_ptr<Statistic> RevStatistic::from_table(const Table& t) {
   RevSettings settings;
   settings.options.ddof = static_cast<int>(t.meta_number("ddof"));
   settings.threshold_text = t.meta_text("thresholds");
-  for (const auto& item : split(settings.threshold_text)) {
+  for (const auto& item : split_list(settings.threshold_text)) {
     const auto v = parse_double(item);
     if (!v) throw Error("threshold '" + item + "' is not a number");
     settings.thresholds.push_back(*v);

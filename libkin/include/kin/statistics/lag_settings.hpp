@@ -4,7 +4,6 @@
 // a shard takes, and the time between frames where the frames carry none.
 #include <cstdint>
 #include <optional>
-#include <string>
 
 namespace kin {
 
