@@ -9,6 +9,7 @@ kin_library(kin EXPORT_NAME kin SOURCES
   src/defaults.cpp
   src/fft_grid.cpp
   src/frame.cpp
+  src/frame_check.cpp
   src/table.cpp
   src/grains.cpp
   src/grid_average.cpp

@@ -29,7 +29,7 @@ class ExtXyzReader : public Reader {
 
   Format format() const override { return Format::ExtXyz; }
 
-  bool next(Frame& frame) override {
+  bool read_next(Frame& frame) override {
     std::int64_t n = 0;
     if (!read_count(n)) return false;
     frame.clear();
@@ -83,7 +83,7 @@ class ExtXyzReader : public Reader {
     return true;
   }
 
-  bool skip() override {
+  bool skip_next() override {
     std::int64_t n = 0;
     if (!read_count(n)) return false;
     in_->skip_lines(n + 1, "the rest of an extended XYZ frame");

@@ -29,14 +29,14 @@ class ExtXyzWriter : public Writer {
  public:
   explicit ExtXyzWriter(const std::string& path) : out_(path), path_(path) {}
 
-  void write(const Frame& f) override {
+  void write_next(const Frame& f) override {
     std::vector<const Column*> sources;
     head_.clear();
     append_head(head_, f, sources);
     write_rows(head_, out_, sources, f.size(), path_, scratch_);
   }
 
-  bool encode(const Frame& f, std::int64_t, std::string& text) const override {
+  bool encode_next(const Frame& f, std::int64_t, std::string& text) const override {
     std::vector<const Column*> sources;
     text.clear();
     append_head(text, f, sources);

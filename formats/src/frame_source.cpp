@@ -5,6 +5,7 @@
 #include "kin/error.hpp"
 #include "kin/formats/output_check.hpp"
 #include "kin/formats/series.hpp"
+#include "kin/frame_check.hpp"
 
 namespace kin::formats {
 
@@ -87,6 +88,9 @@ bool FrameSource::next(Frame& frame) {
         std::string boxed;
         try {
           boxed = options_.boxes.apply(frame);
+          dimension_.check(frame);
+          // (A box the user gave must hold the file's positions: they are not wrapped into it.)
+          if (reader_->format() != Format::Table) place_in_box(frame, options_.boxes.gives_own_box());
         } catch (const Error& e) {
           throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": " + e.what());
         }

@@ -91,7 +91,7 @@ class H5mdReader : public Reader {
 
   Format format() const override { return Format::H5md; }
 
-  bool next(Frame& frame) override {
+  bool read_next(Frame& frame) override {
     if (frame_ >= frames_) return false;
     if (dimension() != 0 && dimension() != dim_) {
       throw Error(where_ + ": the file's box is " + std::to_string(dim_) + "D, but --dim " +
@@ -115,7 +115,7 @@ class H5mdReader : public Reader {
     return true;
   }
 
-  bool skip() override {
+  bool skip_next() override {
     if (frame_ >= frames_) return false;
     ++frame_;
     return true;

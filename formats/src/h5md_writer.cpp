@@ -68,7 +68,7 @@ class H5mdWriter : public Writer {
     observables_ = h5::create_group(h5_.get(), "observables", path_, true);
   }
 
-  void write(const Frame& f) override {
+  void write_next(const Frame& f) override {
     if (frames_ == 0) start(f);
     check_same_layout(f);
     write_box(f);

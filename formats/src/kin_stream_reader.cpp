@@ -6,8 +6,10 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <unordered_set>
 
 #include "kin/error.hpp"
+#include "kin/frame_check.hpp"
 #include "kin_stream.hpp"
 
 static_assert(std::endian::native == std::endian::little, "the kin frame stream is little-endian: byte-swap here");
@@ -62,14 +64,14 @@ class KinStreamReader : public Reader {
 
   Format format() const override { return Format::KinStream; }
 
-  bool next(Frame& frame) override {
+  bool read_next(Frame& frame) override {
     if (!read_record()) return false;
     decode(frame);
     ++frames_;
     return true;
   }
 
-  bool skip() override {
+  bool skip_next() override {
     if (!read_record()) return false;
     ++frames_;
     return true;
@@ -141,6 +143,13 @@ class KinStreamReader : public Reader {
     return true;
   }
 
+  // A flag byte: 0 or 1.
+  bool flag(Payload& p, const char* what) const {
+    const auto v = p.value<std::uint8_t>();
+    if (v > 1) throw Error(where() + ": " + what + " is " + std::to_string(v) + ", not 0 or 1");
+    return v == 1;
+  }
+
   void decode(Frame& frame) {
     Payload p(std::string_view(record_).substr(kin_stream::kRecordHead, record_.size() - kin_stream::kRecordHead - 4),
               where());
@@ -152,7 +161,10 @@ class KinStreamReader : public Reader {
     if (dimension() != 0 && dimension() != frame.dim) {
       throw Error(where() + " is " + std::to_string(frame.dim) + "D, --dim says " + std::to_string(dimension()) + "D");
     }
-    p.value<std::uint32_t>();  // flags
+    // Bytes the version reserves are 0: anything else is damage, or a later version's meaning.
+    if (const auto flags = p.value<std::uint32_t>(); flags != 0) {
+      throw Error(where() + ": its flags are " + std::to_string(flags) + " (version 1 writes 0)");
+    }
     const auto n = p.value<std::uint64_t>();
     // Each grain takes at least 8 bytes of its frame's positions.
     if (n > record_.size() / 8)
@@ -162,16 +174,26 @@ class KinStreamReader : public Reader {
     for (double& v : b.lengths) v = p.value<double>();
     b.xy = p.value<double>(), b.xz = p.value<double>(), b.yz = p.value<double>();
     b.shear_rate = p.value<double>();
-    for (bool& v : b.periodic) v = p.value<std::uint8_t>() != 0;
-    b.sheared = p.value<std::uint8_t>() != 0;
-    p.take(4);
+    for (bool& v : b.periodic) v = flag(p, "a periodic flag");
+    b.sheared = flag(p, "the sheared flag");
+    if (const char* pad = p.take(4); std::any_of(pad, pad + 4, [](char c) { return c != 0; })) {
+      throw Error(where() + ": the 4 bytes after its box flags are not 0");
+    }
     for (auto k = p.value<std::uint32_t>(); k > 0; --k) {
       const std::string key(p.text());
+      if (frame.meta.has(key)) throw Error(where() + ": metadata '" + printable(key) + "' twice");
       frame.meta.set(key, std::string(p.text()));
     }
     frame.resize(static_cast<std::size_t>(n));
+    std::unordered_set<std::string> seen;  // (a column left out by the selection is named too)
     for (auto k = p.value<std::uint32_t>(); k > 0; --k) {
       const std::string column(p.text());
+      if (!seen.insert(column).second) throw Error(where() + ": column '" + printable(column) + "' twice");
+      try {
+        check_column_name(column);  // (the columns passed over too: the file is bad either way)
+      } catch (const Error& e) {
+        throw Error(where() + ": " + e.what());
+      }
       const auto code = p.value<std::uint8_t>();
       const bool keep = keeps(column);
       if (code == kin_stream::kInteger || code == kin_stream::kReal) {

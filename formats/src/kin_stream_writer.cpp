@@ -96,12 +96,12 @@ class KinStreamWriter : public Writer {
  public:
   explicit KinStreamWriter(const std::string& path) : out_(refuse_terminal(path)) {}
 
-  void write(const Frame& f) override {
+  void write_next(const Frame& f) override {
     scratch_.clear();
     encode_frame(f, scratch_);
     put(scratch_);
   }
-  bool encode(const Frame& f, std::int64_t, std::string& out) const override {
+  bool encode_next(const Frame& f, std::int64_t, std::string& out) const override {
     out.clear();
     encode_frame(f, out);
     return true;

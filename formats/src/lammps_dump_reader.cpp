@@ -36,7 +36,7 @@ class LammpsDumpReader : public Reader {
 
   Format format() const override { return Format::LammpsDump; }
 
-  bool next(Frame& frame) override {
+  bool read_next(Frame& frame) override {
     Header h;
     if (!read_header(h)) return false;
     if (!layout_ || h.atoms_line != atoms_line_) {
@@ -53,7 +53,7 @@ class LammpsDumpReader : public Reader {
     return true;
   }
 
-  bool skip() override {
+  bool skip_next() override {
     Header h;
     if (!read_header(h)) return false;
     in_->skip_lines(h.n, "ATOMS lines");

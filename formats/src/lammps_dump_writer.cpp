@@ -20,14 +20,14 @@ class LammpsDumpWriter : public Writer {
  public:
   explicit LammpsDumpWriter(const std::string& path) : out_(path), path_(path) {}
 
-  void write(const Frame& f) override {
+  void write_next(const Frame& f) override {
     head_.clear();
     append_head(head_, f, frames_);
     write_rows(head_, out_, columns(f), f.size(), path_, scratch_);
     ++frames_;
   }
 
-  bool encode(const Frame& f, std::int64_t index, std::string& text) const override {
+  bool encode_next(const Frame& f, std::int64_t index, std::string& text) const override {
     text.clear();
     append_head(text, f, index);
     append_rows(text, columns(f), f.size(), path_);

@@ -161,7 +161,7 @@ class MercuryReader : public Reader {
   const std::vector<std::string>& notes() const override { return notes_; }
   const std::vector<std::string>& warnings() const override { return warnings_; }
 
-  bool next(Frame& frame) override {
+  bool read_next(Frame& frame) override {
     std::string_view line;
     do {
       if (!in_->next(line)) return false;
@@ -230,7 +230,7 @@ class MercuryReader : public Reader {
     return true;
   }
 
-  bool skip() override {
+  bool skip_next() override {
     Frame f;
     return next(f);
   }

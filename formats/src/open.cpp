@@ -194,7 +194,46 @@ bool Reader::keeps(std::string_view column) const {
   return std::find(selection_.begin(), selection_.end(), column) != selection_.end();
 }
 
-bool Writer::encode(const Frame&, std::int64_t, std::string&) const { return false; }
+bool Reader::next(Frame& frame) {
+  const std::int64_t index = frames_;
+  if (!read_next(frame)) return false;
+  ++frames_;
+  try {
+    check_frame_header(frame);
+    if (format() != Format::Table) check_positions(frame);  // (a table's rows are not grains)
+    dimension_check_.check(frame);
+  } catch (const Error& e) {
+    throw Error(name() + ": frame " + std::to_string(index) + ": " + e.what());
+  }
+  return true;
+}
+
+bool Reader::skip() {
+  if (!skip_next()) return false;
+  ++frames_;
+  return true;
+}
+
+void Writer::check(const Frame& frame) const {
+  check_frame(frame);
+  int first = 0;
+  if (!dim_.compare_exchange_strong(first, frame.dim) && first != frame.dim) {
+    throw Error("a " + std::to_string(frame.dim) + "D frame after " + std::to_string(first) +
+                "D ones: a file holds frames of one dimension");
+  }
+}
+
+void Writer::write(const Frame& frame) {
+  check(frame);
+  write_next(frame);
+}
+
+bool Writer::encode(const Frame& frame, std::int64_t index, std::string& out) const {
+  check(frame);
+  return encode_next(frame, index, out);
+}
+
+bool Writer::encode_next(const Frame&, std::int64_t, std::string&) const { return false; }
 
 void Writer::put(std::string_view) { throw Error("this format lays out no frames apart from writing them"); }
 

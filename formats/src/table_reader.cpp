@@ -43,7 +43,7 @@ class TableReader : public Reader {
 
   Format format() const override { return Format::Table; }
 
-  bool next(Frame& frame) override {
+  bool read_next(Frame& frame) override {
     frame.clear();
     frame.meta = header_.meta;
     frame.box.periodic = {false, false, false};
@@ -66,7 +66,7 @@ class TableReader : public Reader {
     return n > 0;
   }
 
-  bool skip() override {
+  bool skip_next() override {
     Frame f;
     return next(f);
   }

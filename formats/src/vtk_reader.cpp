@@ -212,7 +212,7 @@ class VtkReader : public Reader {
 
   Format format() const override { return Format::Vtk; }
 
-  bool next(Frame& frame) override {
+  bool read_next(Frame& frame) override {
     if (index_ >= series_.size()) return false;
     const Entry& e = series_[index_];
     const auto doc = index_ == 0 && first_ ? std::move(first_) : load(e.path, path_);
@@ -235,7 +235,7 @@ class VtkReader : public Reader {
     return true;
   }
 
-  bool skip() override {
+  bool skip_next() override {
     if (index_ >= series_.size()) return false;
     first_.reset();
     ++index_;

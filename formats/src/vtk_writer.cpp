@@ -218,7 +218,7 @@ class VtkWriter : public Writer {
     polydata_ = ext != ".vtu";
   }
 
-  void write(const Frame& f) override {
+  void write_next(const Frame& f) override {
     if (!collection_ && frames_ > 0) {
       throw Error(path_ + ": a ." + std::string(polydata_ ? "vtp" : "vtu") +
                   " file holds one frame, and a second came: write a .pvd collection (a file a frame), or one frame");

@@ -19,10 +19,11 @@ namespace {
 
 using formats::Format;
 
-// Frames with every kind of value a column or the header can hold.
-std::vector<Frame> awkward_frames() {
+// Frames of one dimension (a stream holds one) with every kind of value a column or the header
+// can hold.
+std::vector<Frame> awkward_frames(int dim) {
   std::vector<Frame> out;
-  for (const int dim : {2, 3}) {
+  {
     Frame f = test::random_frame({.dim = dim, .tilted = true, .n = 7, .seed = static_cast<std::uint64_t>(dim)});
     f.box.set_shear(0.25);
     f.time = 12.5;
@@ -48,10 +49,11 @@ std::vector<Frame> awkward_frames() {
     out.push_back(f);
   }
   Frame empty;  // no grain at all, no time
-  empty.dim = 2;
+  empty.dim = dim;
   empty.add_real("x"), empty.add_real("y");
+  if (dim == 3) empty.add_real("z");
   out.push_back(empty);
-  out.push_back(test::random_frame({.dim = 3, .n = 1, .seed = 9}));
+  out.push_back(test::random_frame({.dim = dim, .n = 1, .seed = 9}));
   return out;
 }
 
@@ -63,9 +65,17 @@ bool same_bits(const Frame& a, const Frame& b) {
   return true;
 }
 
+void round_trips_bit_for_bit(const std::vector<Frame>& frames);
+
 TEST(KinStream, EveryKindOfFrameRoundTripsBitForBitFromAFileAndFromAStream) {
+  for (const int dim : {2, 3}) {
+    SCOPED_TRACE(dim);
+    round_trips_bit_for_bit(awkward_frames(dim));
+  }
+}
+
+void round_trips_bit_for_bit(const std::vector<Frame>& frames) {
   test::TempDir dir;
-  const auto frames = awkward_frames();
   test::write_all(dir.file("a.kinf"), Format::KinStream, frames);
   const auto from_file = test::read_all(dir.file("a.kinf"));
   const auto from_stream = test::read_all_from_memory(test::read_file(dir.file("a.kinf")));

@@ -37,6 +37,9 @@ class BoxOverride {
   bool active() const { return box_ || periodic_ || !by_step_.empty(); }
   // Whether frames get a box of the user's (not only periodic axes).
   bool gives_box() const { return box_ || !by_step_.empty(); }
+  // Whether frames get the one box the user wrote out (--box), which their positions must fit
+  // (not the boxes of another file of the run, --box-from, whose grains wrap as their own do).
+  bool gives_own_box() const { return box_ && by_step_.empty(); }
   // Whether frames get periodic axes of the user's (--periodic, or with the box given).
   bool gives_periodicity() const { return periodic_ || gives_box(); }
 

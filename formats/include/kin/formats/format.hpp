@@ -3,6 +3,8 @@
 // (gzip magic, HDF5 signature, kin's frame stream magic, LAMMPS "ITEM:", extxyz count line) and
 // accepts "-" for stdin;
 // open_writer() writes a file whole or not at all.
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "kin/frame.hpp"
+#include "kin/frame_check.hpp"
 
 namespace kin::formats {
 
@@ -52,10 +55,12 @@ class Reader {
   virtual ~Reader() = default;
   // Reads the next frame into `frame` (its previous content is replaced). Returns false only at
   // a clean end of input, at a frame boundary; a truncated or malformed frame throws
-  // kin::Error naming the file and line.
-  virtual bool next(Frame& frame) = 0;
+  // kin::Error naming the file and line. Every frame returned holds the frame model's
+  // invariants (kin::check_frame) and the dimension of the input's first frame: a frame that
+  // does not is an error naming it, whatever the format.
+  bool next(Frame& frame);
   // Passes over the next frame without parsing its numbers; same contract as next().
-  virtual bool skip() = 0;
+  bool skip();
   virtual Format format() const = 0;
   // Whether the input was compressed, and how: "gzip" or "zstd" ("" when not).
   bool compressed() const { return !compression_.empty(); }
@@ -91,9 +96,14 @@ class Reader {
 
  protected:
   explicit Reader(std::string name) : name_(std::move(name)) {}
+  // What a format implements: next() and skip() without the checks every format shares.
+  virtual bool read_next(Frame& frame) = 0;
+  virtual bool skip_next() = 0;
 
  private:
   std::string name_;
+  std::int64_t frames_ = 0;  // read or passed over, for messages
+  DimensionCheck dimension_check_;
   std::vector<std::string> selection_;
   int dimension_ = 0;
   std::string compression_;
@@ -103,17 +113,29 @@ class Reader {
 class Writer {
  public:
   virtual ~Writer() = default;  // without close(), a file being written is removed
-  virtual void write(const Frame& frame) = 0;
+  // Writes a frame; one that breaks the frame model's invariants (kin::check_frame), or whose
+  // dimension is not the first frame's, is refused before a byte of it is written, so that what
+  // kin writes kin reads back.
+  void write(const Frame& frame);
   // Text formats can lay a frame out apart from writing it, so that a tool lays out several
   // frames at once and puts them in order: encode() replaces `out` with the frame's bytes and
   // touches nothing shared (it may run on several threads at once, on one thread each);
   // `index` is the number of frames written before this one. Formats that cannot (H5MD)
-  // return false. put() writes what encode() made, as write() would have.
-  virtual bool encode(const Frame& frame, std::int64_t index, std::string& out) const;
+  // return false. put() writes what encode() made, as write() would have. Checked as write().
+  bool encode(const Frame& frame, std::int64_t index, std::string& out) const;
   virtual void put(std::string_view encoded);
   // Flushes and commits: the file appears under its name only now. Throws on any I/O error
   // (a full disk is a failure, not a shorter file).
   virtual void close() = 0;
+
+ protected:
+  // What a format implements: write() and encode() without the checks every format shares.
+  virtual void write_next(const Frame& frame) = 0;
+  virtual bool encode_next(const Frame& frame, std::int64_t index, std::string& out) const;
+
+ private:
+  void check(const Frame& frame) const;
+  mutable std::atomic<int> dim_{0};  // the first frame's (encode() runs on several threads)
 };
 
 // A text file written whole or not at all, as the writers write theirs: "-" is stdout, a name

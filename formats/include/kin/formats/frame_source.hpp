@@ -17,6 +17,7 @@
 
 #include "kin/formats/box_override.hpp"
 #include "kin/formats/format.hpp"
+#include "kin/frame_check.hpp"
 #include "kin/part.hpp"
 
 namespace kin::formats {
@@ -101,6 +102,7 @@ class FrameSource {
   std::int64_t selected_ = 0;                      // frames the selection held so far
   std::int64_t block_first_ = 0, block_end_ = -1;  // shard by blocks: this part's selected frames
   PartRecord part_;
+  DimensionCheck dimension_;  // over all the inputs: a run holds one dimension
   bool said_box_ = false;
 };
 
