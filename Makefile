@@ -83,11 +83,13 @@ H5MD_FUZZ_FLAGS = -fork=1 -ignore_timeouts=1 -ignore_ooms=1 -ignore_crashes=1
 
 fuzz: build
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKIN_FUZZ=ON -DBUILD_TESTING=OFF
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_lammps_dump fuzz_extxyz fuzz_h5md fuzz_mercury fuzz_vtk fuzz_checkpoint make_checkpoint_seed
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_lammps_dump fuzz_extxyz fuzz_h5md fuzz_mercury fuzz_vtk fuzz_kin_stream fuzz_checkpoint make_checkpoint_seed
 	@mkdir -p $(FUZZ_BUILD)/seeds/h5md && for s in fuzz/seeds/lammps_dump/* fuzz/seeds/extxyz/*; do \
 	  $(BUILD)/tools/kin-convert -q --frames 0 $$s $(FUZZ_BUILD)/seeds/h5md/$$(basename $$s).h5 || exit 1; done
+	@mkdir -p $(FUZZ_BUILD)/seeds/kin_stream && for s in fuzz/seeds/lammps_dump/* fuzz/seeds/extxyz/*; do \
+	  $(BUILD)/tools/kin-convert -q --frames 0:2 $$s $(FUZZ_BUILD)/seeds/kin_stream/$$(basename $$s).kinf || exit 1; done
 	@mkdir -p $(FUZZ_BUILD)/seeds/checkpoint && $(FUZZ_BUILD)/fuzz/make_checkpoint_seed $(FUZZ_BUILD)/seeds/checkpoint/run.ckpt
-	@for t in lammps_dump extxyz mercury vtk h5md checkpoint; do \
+	@for t in lammps_dump extxyz mercury vtk kin_stream h5md checkpoint; do \
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; seeds=fuzz/seeds/$$t; [ -d $$seeds ] || seeds=$(FUZZ_BUILD)/seeds/$$t; \
 	  extra=""; [ $$t = h5md ] && extra="$(H5MD_FUZZ_FLAGS)"; \
 	  echo "fuzz_$$t: $(FUZZ_SECONDS) s"; \

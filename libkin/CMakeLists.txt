@@ -10,6 +10,7 @@ kin_library(kin EXPORT_NAME kin SOURCES
   src/fft_grid.cpp
   src/frame.cpp
   src/frame_check.cpp
+  src/frame_setting.cpp
   src/table.cpp
   src/grains.cpp
   src/grid_average.cpp

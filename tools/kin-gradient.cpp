@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     std::atomic<std::size_t> grains = 0, too_few = 0, singular = 0, nan_velocities = 0;
     std::atomic<bool> said = false;
     kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) {
-      kin::tools::resolve_shear_rate(frame, gdot, false);
+      kin::tools::resolve_shear_rate(frame, gdot, false, kin::ShearRateUse::Images);
       auto& gradient = gradients[static_cast<std::size_t>(kin::tools::filter_thread())];
       const double cutoff = kin::tools::resolve_cutoff(frame, neighbours);
       if (verbosity.verbose && !said.exchange(true)) {

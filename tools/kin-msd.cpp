@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
       kin::tools::in_context_of(run.source.where(), [&] {
         // A tilted box with no shear rate (a LAMMPS dump) is refused: its
         // affine motion would count as nonaffine.
-        kin::tools::resolve_shear_rate(frame, gdot, false);
+        kin::tools::resolve_shear_rate(frame, gdot, false, kin::ShearRateUse::Flow);
         msd.add(frame, run.source.identity(), run.source.file_index());
       });
     }

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
     kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) {
-      const double rate = kin::tools::resolve_shear_rate(frame, gdot, true);
+      const double rate = kin::tools::resolve_shear_rate(frame, gdot, true, kin::ShearRateUse::Flow);
       kin::add_nonaffine_velocities(frame, rate);
     });
     return 0;

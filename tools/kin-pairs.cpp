@@ -4,6 +4,7 @@
 #include "common/cli.hpp"
 #include "common/frames.hpp"
 #include "common/table.hpp"
+#include "kin/frame_setting.hpp"
 #include "kin/grains.hpp"
 #include "kin/pairs.hpp"
 
@@ -27,12 +28,16 @@ int main(int argc, char** argv) {
     kin::tools::TableWriter table("kin-pairs");
     bool started = false;
     kin::tools::for_each_frame(app, input, [&](kin::Frame& frame, std::int64_t index) {
-      kin::tools::resolve_shear_rate(frame, gdot, false);
+      kin::tools::resolve_shear_rate(frame, gdot, false, kin::ShearRateUse::Images);
       const double cut = kin::tools::resolve_cutoff(frame, neighbours);
       const bool three = frame.dim == 3;
       if (!started) {
         if (verbosity.verbose) kin::tools::info(kin::tools::describe_cutoff(frame, neighbours));
-        table.meta("cutoff", cut);
+        // What the rows are, as a pair frame says it (a rate fitted to each frame differs by frame).
+        kin::Metadata rows;
+        kin::set_pair_rows(rows, frame, cut);
+        if (gdot.value == "auto") rows.set("pairs_shear_rate", std::string(kin::FrameSetting::kPerFrame));
+        for (const auto& [key, value] : rows.entries()) table.meta(key, value);
         // d for --units inertial downstream, when it is known (the cutoff may have been given).
         const auto d = neighbours.diameter ? neighbours.diameter : kin::mean_diameter(frame);
         if (d) table.meta("mean_diameter", *d);

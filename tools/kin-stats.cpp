@@ -129,7 +129,7 @@ std::string block_output(const std::string& pattern, std::int64_t block) {
 // The pairs of a frame for a request (its cutoff, its shear rate), the frame's own box kept.
 kin::Frame pairs_of(kin::Frame& frame, Request& r) {
   const kin::Box box = frame.box;
-  kin::tools::resolve_shear_rate(frame, r.pair_options->gdot, false);
+  kin::tools::resolve_shear_rate(frame, r.pair_options->gdot, false, kin::ShearRateUse::Images);
   const double cut = kin::resolve_cutoff(frame, r.cutoff, r.diameter).value;
   kin::Frame pairs = kin::pair_frame(frame, cut, r.diameter);
   frame.box = box;

@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
         app, input, output,
         [&](kin::Frame& frame) {
           // A tilted box with no shear rate is refused: the image across y would stand still.
-          kin::tools::resolve_shear_rate(frame, gdot, false);
+          kin::tools::resolve_shear_rate(frame, gdot, false, kin::ShearRateUse::Flow);
           if (!strain) {
             options.cutoff = kin::tools::resolve_cutoff(frame, neighbours);
             if (verbosity.verbose) kin::tools::info(kin::tools::describe_cutoff(frame, neighbours));

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "kin/error.hpp"
+#include "kin/number_format.hpp"
 
 namespace kin {
 
@@ -19,6 +20,14 @@ double mean_of_numbers(std::span<const double> v) {
   return n == 0 ? 0.0 : s / static_cast<double>(n);
 }
 }  // namespace
+
+double affine_shear_rate(const Frame& frame) {
+  if (const auto rate = frame.meta.number(kAffineShearRateKey)) {
+    if (!std::isfinite(*rate)) throw Error(std::string(kAffineShearRateKey) + " is not a finite number");
+    return *rate;
+  }
+  return frame.box.sheared ? frame.box.shear_rate : 0.0;
+}
 
 double fit_shear_rate(const Frame& frame) {
   const auto y = frame.real("y");

@@ -4,6 +4,7 @@
 
 #include "kin/affine.hpp"
 #include "kin/error.hpp"
+#include "kin/frame_check.hpp"
 #include "kin/grains.hpp"
 #include "kin/number_format.hpp"
 
@@ -33,32 +34,65 @@ Resolved resolve_cutoff(const Frame& frame, std::optional<double> cutoff, std::o
   return {value, how + ", d = " + format_number(d.value) + " (" + d.source + ")"};
 }
 
-Resolved resolve_shear_rate(Frame& frame, const ShearRateChoice& choice) {
-  double rate = 0.0;
-  std::string source;
-  if (choice.fit) {
-    rate = fit_shear_rate(frame);
-    source = "fitted to vx(y) in each frame (--gdot auto)";
-  } else if (choice.given) {
-    if (!std::isfinite(*choice.given)) throw Error("the shear rate given is " + format_number(*choice.given));
-    rate = *choice.given;
-    source = "--gdot " + format_number(rate);
-  } else if (frame.box.sheared) {
-    rate = frame.box.shear_rate;
-    source = "the frame's shear_rate (" + format_number(rate) + ")";
+namespace {
+
+// The rate a choice asks for (given or fitted), and how it reads.
+std::optional<Resolved> asked_rate(const Frame& frame, const ShearRateChoice& choice) {
+  if (choice.fit) return Resolved{fit_shear_rate(frame), "fitted to vx(y) in each frame (--gdot auto)"};
+  if (!choice.given) return std::nullopt;
+  if (!std::isfinite(*choice.given)) throw Error("the shear rate given is " + format_number(*choice.given));
+  return Resolved{*choice.given, "--gdot " + format_number(*choice.given)};
+}
+
+// The frame carries its Lees-Edwards rate: it stays the box's.
+Resolved keep_frames_rate(Frame& frame, const ShearRateChoice& choice, const std::optional<Resolved>& asked) {
+  const double run = frame.box.shear_rate;
+  const std::string frames = "the frame's shear_rate (" + format_number(run) + ")";
+  frame.meta.erase(kAffineShearRateKey);
+  if (!asked) return {run, frames};
+  if (choice.use == ShearRateUse::Images) {
+    if (choice.fit || asked->value != run) {
+      throw Error("the shear rate " + std::string(choice.fit ? "fitted" : "given") + " (" +
+                  format_number(asked->value) + ") is not the frames' Lees-Edwards rate (" + format_number(run) +
+                  "): here a rate only images the grains across y, and the images are the run's; leave it out");
+    }
+    return {run, frames};
+  }
+  if (asked->value == run) return {run, asked->source + " (the frames' Lees-Edwards rate)"};
+  frame.meta.set(std::string(kAffineShearRateKey), asked->value);
+  return {asked->value, asked->source + ", the flow subtracted; the images keep the frames' Lees-Edwards rate (" +
+                            format_number(run) + ")"};
+}
+
+// The frame carries no rate: one asked for becomes the box's.
+Resolved give_the_box_a_rate(Frame& frame, const ShearRateChoice& choice, const std::optional<Resolved>& asked) {
+  frame.meta.erase(kAffineShearRateKey);
+  Resolved rate{0.0, "none (no Lees-Edwards shear in the frames)"};
+  if (asked) {
+    rate = *asked;
+    frame.box.set_shear(rate.value);
+    // Grains a tilted box left outside its y faces wait for the images' velocity: now known.
+    place_in_box(frame);
+    frame.box.require_xy_shear();
   } else if (choice.required || frame.box.xy != 0.0) {
     throw Error(std::string(frame.box.xy != 0.0 ? "the box is tilted (sheared?) but " : "") +
                 "the frames carry no shear rate: give --gdot RATE or --gdot auto (--gdot 0 for a static cell)");
-  } else {
-    source = "none (no Lees-Edwards shear in the frames)";
   }
-  if (choice.fit || choice.given || frame.box.sheared) frame.box.set_shear(rate);
+  return rate;
+}
+
+}  // namespace
+
+Resolved resolve_shear_rate(Frame& frame, const ShearRateChoice& choice) {
   frame.box.require_xy_shear();
+  const auto asked = asked_rate(frame, choice);
+  Resolved rate =
+      frame.box.sheared ? keep_frames_rate(frame, choice, asked) : give_the_box_a_rate(frame, choice, asked);
   // A box not periodic along y (a VTK file without its box) has no Lees-Edwards images.
-  if (rate != 0.0 && !frame.box.periodic[1]) {
-    source += "; the box is not periodic along y: no Lees-Edwards images, only the affine flow uses it";
+  if (rate.value != 0.0 && !frame.box.periodic[1]) {
+    rate.source += "; the box is not periodic along y: no Lees-Edwards images, only the affine flow uses it";
   }
-  return {rate, source};
+  return rate;
 }
 
 }  // namespace kin

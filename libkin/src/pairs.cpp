@@ -7,6 +7,26 @@
 
 namespace kin {
 
+void set_pair_rows(Metadata& meta, const Frame& frame, double cutoff) {
+  meta.set("rows", "pairs");
+  meta.set("cutoff", cutoff);
+  meta.set("pairs_shear_rate", frame.box.sheared ? frame.box.shear_rate : 0.0);
+}
+
+PairRows pair_rows(const Frame& frame) {
+  PairRows r;
+  const auto* rows = frame.meta.find("rows");
+  if (rows == nullptr) return r;
+  r.rows = *rows;
+  if (r.rows == "pairs") {
+    const auto* cutoff = frame.meta.find("cutoff");
+    const auto* rate = frame.meta.find("pairs_shear_rate");
+    r.cutoff = cutoff ? *cutoff : "?";
+    r.shear_rate = rate ? *rate : "?";
+  }
+  return r;
+}
+
 Frame pair_frame(const Frame& frame, double cutoff, std::optional<double> diameter) {
   const bool three = frame.dim == 3;
   const auto z = three ? frame.real("z") : std::span<const double>();
@@ -16,6 +36,7 @@ Frame pair_frame(const Frame& frame, double cutoff, std::optional<double> diamet
   out.time = frame.time;
   out.box = frame.box;
   out.dim = frame.dim;
+  set_pair_rows(out.meta, frame, cutoff);
   const auto d = diameter ? diameter : mean_diameter(frame);
   if (d) out.meta.set("mean_diameter", *d);
   for (const char* key : {"density", "pressure", "inertial_number"}) {

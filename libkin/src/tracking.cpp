@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "kin/affine.hpp"
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
 
@@ -19,13 +20,13 @@ struct Step {
   int images_b;    // rb' = rb + images_b b + ... (the times the grain crossed the y face)
 };
 
-// The displacement of a grain from ra (in box a) to rb (in box b), dt later: over the images of
-// rb near the one that minimum_image would pick, the one whose nonaffine part is shortest.
-Step grain_step(const Vec3& ra, const Box& a, const Vec3& rb, const Box& b, double dt, int dim) {
+// The displacement of a grain from ra (in box a) to rb (in box b), dt later, the affine flow's
+// rates ga and gb then and now: over the images of rb near the one that minimum_image would pick,
+// the one whose nonaffine part is shortest.
+Step grain_step(const Vec3& ra, const Box& a, double ga, const Vec3& rb, const Box& b, double gb, double dt, int dim) {
   const double yca = a.centre()[1], ycb = b.centre()[1];
   const double stretch = b.length(1) / a.length(1);
   const double y_expected = ycb + (ra[1] - yca) * stretch;
-  const double ga = rate_of(a), gb = rate_of(b);
   const auto x_affine = [&](const Vec3& r) { return 0.5 * dt * (ga * (ra[1] - yca) + gb * (r[1] - ycb)); };
   const auto step = [&](const Vec3& r) {
     return Vec3{r[0] - ra[0] - x_affine(r), r[1] - y_expected, dim == 3 ? r[2] - ra[2] : 0.0};
@@ -135,6 +136,7 @@ void GrainTracker::add(const Frame& frame) {
     present_.assign(ids_.size(), true);
     last_frame_.assign(ids_.size(), 0);
     boxes_ = {frame.box};
+    flows_ = {affine_shear_rate(frame)};
     times_ = {t};
     time_ = t;
     frames_ = 1;
@@ -163,6 +165,7 @@ void GrainTracker::add(const Frame& frame) {
     const std::string note = "the box height changes between frames: its homothety about the centre is removed from y";
     if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
   }
+  const double flow = affine_shear_rate(frame);
   std::vector<bool> seen(ids_.size(), false);
   std::int64_t strangers = 0, common = 0;
   Vec3 drift{0.0, 0.0, 0.0};  // the sum of this step's nonaffine displacements
@@ -182,7 +185,7 @@ void GrainTracker::add(const Frame& frame) {
     ++common;
     const Vec3 r{x[k], y[k], dim_ == 3 ? z[k] : 0.0};
     const auto from = static_cast<std::size_t>(last_frame_[i]);
-    const Step d = grain_step(last_[i], boxes_[from], r, frame.box, t - times_[from], dim_);
+    const Step d = grain_step(last_[i], boxes_[from], flows_[from], r, frame.box, flow, t - times_[from], dim_);
     // The grain followed is the reference's, crossings_ images of the b vector from the rows
     // since: it moved as the row did, plus that many times the image's travel.
     const Vec3 travel = image_travel_to(frame.box, t);
@@ -214,6 +217,7 @@ void GrainTracker::add(const Frame& frame) {
   image_travel_ = image_travel_to(frame.box, t);
   travels_.push_back(image_travel_);
   boxes_.push_back(frame.box);
+  flows_.push_back(flow);
   times_.push_back(t);
   time_ = t;
   ++frames_;

@@ -18,8 +18,9 @@ namespace kin::python {
 
 namespace {
 
-double resolve_rate(PyFrame& f, const py::object& gdot, bool required) {
-  const auto choice = shear_rate_choice(gdot, required);
+double resolve_rate(PyFrame& f, const py::object& gdot, bool required, ShearRateUse use) {
+  auto choice = shear_rate_choice(gdot, required);
+  choice.use = use;
   const Resolved rate = without_gil([&] { return resolve_shear_rate(f.frame, choice); });
   f.resolved["shear_rate"] = rate;
   return rate.value;
@@ -89,7 +90,7 @@ void bind_analyses(py::module_& m) {
       "nonaffine",
       [](py::object self, const py::object& gdot) {
         auto& f = self.cast<PyFrame&>();
-        const double rate = resolve_rate(f, gdot, true);
+        const double rate = resolve_rate(f, gdot, true, ShearRateUse::Flow);
         without_gil([&] { add_nonaffine_velocities(f.frame, rate); });
         return self;
       },
@@ -108,7 +109,7 @@ frame.resolved["shear_rate"] says which rate was used and where it came from.)")
         auto& f = self.cast<PyFrame&>();
         if (min_neighbours < 2) throw UsageError("min_neighbours must be at least 2");
         if (!(min_eigen_ratio >= 0.0 && min_eigen_ratio <= 1.0)) throw UsageError("min_eigen_ratio must be in [0, 1]");
-        resolve_rate(f, gdot, false);
+        resolve_rate(f, gdot, false, ShearRateUse::Images);
         const double cut = resolve_neighbour_cutoff(f, cutoff, diameter);
         VelocityGradient& gradient = gradient_for(min_neighbours, min_eigen_ratio);
         const auto counts = without_gil([&] { return gradient.apply(f.frame, cut); });
@@ -133,7 +134,7 @@ NaN velocity among its neighbours' (counted in frame.resolved).)");
   m.def(
       "pairs",
       [](PyFrame& f, const py::object& gdot, std::optional<double> cutoff, std::optional<double> diameter) {
-        resolve_rate(f, gdot, false);
+        resolve_rate(f, gdot, false, ShearRateUse::Images);
         const double cut = resolve_neighbour_cutoff(f, cutoff, diameter);
         PyFrame pairs;
         pairs.frame = without_gil([&] { return pair_frame(f.frame, cut, diameter); });

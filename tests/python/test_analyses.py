@@ -28,7 +28,10 @@ def test_nonaffine_equals_kin_nonaffine(flow2d, tmp_path, options, python):
     mine = [kin.nonaffine(f, **python) for f in kin.read(flow2d)]
     assert_columns_equal(mine, frames_of(tmp_path / "n.kinf"), ["dvx", "dvy"])
     if "gdot" in python and python["gdot"] != "auto":
-        assert mine[0].resolved["shear_rate"] == (0.37, "--gdot 0.37")
+        # The frames carry their Lees-Edwards rate (0.1): the one given is the flow's alone.
+        assert mine[0].resolved["shear_rate"] == (
+            0.37, "--gdot 0.37, the flow subtracted; the images keep the frames' Lees-Edwards rate (0.1)")
+        assert mine[0].box.shear_rate == 0.1 and float(mine[0].metadata["affine_shear_rate"]) == 0.37
 
 
 def test_nonaffine_3d_equals_kin_nonaffine(flow3d, tmp_path):

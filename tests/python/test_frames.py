@@ -99,10 +99,14 @@ def test_globs_series_frames_and_shards_select_as_the_tools_do(flow2d, tmp_path)
 
 
 def test_a_box_given_replaces_the_files(flow2d):
-    frame = next(kin.read(flow2d, box="12,20", periodic="x"))
-    assert list(frame.box.lengths[:2]) == [12, 20] and frame.box.periodic[:2] == (True, False)
-    box = kin.Box([30, 40], periodic=(True, True))
+    # (The file's grains lie in x from -3.5 to 12, y from 8 to 25: the boxes given hold them.)
+    frame = next(kin.read(flow2d, box="-5:15,0:30", periodic="x"))
+    assert list(frame.box.lengths[:2]) == [20, 30] and frame.box.periodic[:2] == (True, False)
+    box = kin.Box([30, 40], lo=[-10, 0], periodic=(True, True))
     assert next(kin.read(flow2d, box=box)).box.lengths[1] == 40
+    # One that does not is refused, naming a grain outside it.
+    with pytest.raises(kin.Error, match="outside the box given"):
+        next(kin.read(flow2d, box="12,20"))
 
 
 def test_a_missing_file_is_an_oserror_with_the_tools_message(tmp_path):

@@ -11,12 +11,15 @@ namespace kin::tools {
 void add_shear_rate_option(CLI::App& app, ShearRateOption& option) {
   app.add_option("--gdot", option.value,
                  "Shear rate: a number, or 'auto' for a least-squares fit of vx against y in each frame; "
-                 "default: the frame's Lees-Edwards shear rate (shear_rate in extended XYZ and H5MD)")
+                 "default: the frame's Lees-Edwards shear rate (shear_rate in extended XYZ and H5MD). Where the "
+                 "frames carry a rate it stays theirs (the run's images): another one given is the subtracted "
+                 "flow's alone (recorded as affine_shear_rate), and a tool that only images grains refuses it; "
+                 "where they carry none (a LAMMPS dump) it becomes the box's")
       ->type_name("RATE|auto");
 }
 
-double resolve_shear_rate(Frame& frame, ShearRateOption& option, bool required) {
-  ShearRateChoice choice{.given = std::nullopt, .fit = false, .required = required};
+double resolve_shear_rate(Frame& frame, ShearRateOption& option, bool required, ShearRateUse use) {
+  ShearRateChoice choice{.given = std::nullopt, .fit = false, .required = required, .use = use};
   if (option.value == "auto") {
     choice.fit = true;
   } else if (!option.value.empty()) {

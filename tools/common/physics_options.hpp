@@ -8,19 +8,21 @@
 
 #include "common/cli.hpp"
 #include "common/input_options.hpp"
+#include "kin/defaults.hpp"
 #include "kin/frame.hpp"
 
 namespace kin::tools {
 
-// --gdot VALUE|auto: the shear rate, else the frame's Lees-Edwards shear rate. Sets the box's
-// shear rate to the one used and says once on stderr where it came from. Throws when none is
-// known and the box is tilted or required is set.
+// --gdot VALUE|auto: the shear rate, else the frame's Lees-Edwards shear rate, as
+// kin::resolve_shear_rate takes it for the use (the flow subtracted, or the images only); says
+// once on stderr where it came from. Throws when none is known and the box is tilted or required
+// is set.
 struct ShearRateOption {
   std::string value;  // "", a number, or "auto"
   std::atomic<bool> said = false;
 };
 void add_shear_rate_option(CLI::App& app, ShearRateOption& option);
-double resolve_shear_rate(Frame& frame, ShearRateOption& option, bool required);
+double resolve_shear_rate(Frame& frame, ShearRateOption& option, bool required, ShearRateUse use);
 
 // --diameter D: the mean grain diameter when the frame has no radius column nor
 // mean_diameter metadata. Returns the one to use; throws naming the options when unknown.

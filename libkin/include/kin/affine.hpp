@@ -10,10 +10,21 @@
 // NaN rule: a grain whose velocity component is NaN takes no part in that component's mean
 // and gets NaN there.
 #include <optional>
+#include <string_view>
 
 #include "kin/frame.hpp"
 
 namespace kin {
+
+// The box's Lees-Edwards rate is the run's boundary condition, a fact of the data; the mean flow
+// an analysis subtracts is its choice (DESIGN.md). Where the two differ the frame records the
+// flow's rate under this key (kin::resolve_shear_rate sets it), and what follows grains through
+// time takes the flow from it.
+inline constexpr std::string_view kAffineShearRateKey = "affine_shear_rate";
+// The shear rate of the frame's affine flow: its affine_shear_rate, else the box's Lees-Edwards
+// rate (0 for a box that is not sheared). Throws kin::Error for a value that is not a finite
+// number.
+double affine_shear_rate(const Frame& frame);
 
 // Least-squares slope of vx against y over the frame's grains whose vx is not NaN (the shear
 // rate a user would fit by hand). Throws kin::Error with fewer than two such grains or when

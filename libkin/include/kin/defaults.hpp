@@ -21,15 +21,25 @@ Resolved resolve_diameter(const Frame& frame, std::optional<double> given);
 // The neighbour distance: the cutoff given, else 2 d (d as resolve_diameter finds it).
 Resolved resolve_cutoff(const Frame& frame, std::optional<double> cutoff, std::optional<double> diameter);
 
-// The shear rate of the affine flow: the rate given, else (fit) a least-squares fit of vx
-// against y, else the frame's Lees-Edwards shear rate, else 0 for a box neither tilted nor
-// `required` to have one (throws otherwise). Sets the box's shear rate to it when one was given
-// or fitted or the frame had one, and requires the shear axes kin's geometry takes (flow x,
-// gradient y).
+// What an analysis takes the shear rate for: the affine flow it subtracts (kin-nonaffine's dvx;
+// the affine part of a displacement, kin-msd and kin-strain), or only the Lees-Edwards images of
+// grains across y (kin-gradient, kin-pairs: relative velocities through the images).
+enum class ShearRateUse { Flow, Images };
+
+// The shear rate of an analysis (DESIGN.md, "Affine flow"). Where the frame carries a
+// Lees-Edwards rate (the run's, a fact of the data) it stays the box's whatever is asked: a rate
+// given or fitted that differs from it is the flow's alone, recorded in the frame's metadata
+// affine_shear_rate (kin/affine.hpp) and said in the source; for Images use a rate that
+// contradicts it, or a fit, is refused naming both. Where the frame carries none (a LAMMPS dump,
+// YADE's files) the rate given or fitted becomes the box's (and the grains left outside the y
+// faces of a tilted box are placed in it, their vx following the images), else it is 0 for a box
+// neither tilted nor `required` to have one (throws otherwise). Requires the shear axes kin's
+// geometry takes (flow x, gradient y). Returns the rate the use takes, and where it came from.
 struct ShearRateChoice {
   std::optional<double> given;
   bool fit = false;
   bool required = false;
+  ShearRateUse use = ShearRateUse::Flow;
 };
 Resolved resolve_shear_rate(Frame& frame, const ShearRateChoice& choice);
 

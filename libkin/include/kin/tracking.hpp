@@ -8,8 +8,9 @@
 // displacement is rb' - ra - (affine motion), rb' the image of its position in b that makes it
 // shortest (frames sparse enough to move a grain further than Lx/2 affinely are unwrapped
 // right; a box flip of LAMMPS's fix deform changes no image). The affine motion:
-//   x: the integral of gdot (y - y_c) dt from a to b by the trapezoid rule, gdot the boxes'
-//      Lees-Edwards rate (0 for a box that is not sheared), y_c their centres, y the grain's
+//   x: the integral of gdot (y - y_c) dt from a to b by the trapezoid rule, gdot the frames'
+//      affine flow's rate (kin::affine_shear_rate: the boxes' Lees-Edwards rate unless an
+//      analysis chose another flow; 0 for a box that is not sheared), y_c their centres, y the grain's
 //      at a and at b (exact for a constant gdot and a grain that moves uniformly in y: the error
 //      of a general path is gdot dt (the deviation of its y from the chord), tests/libkin);
 //   y: where the box height changes (a constant-pressure run rescales y about the centre), the
@@ -102,7 +103,8 @@ class GrainTracker {
   // Each grain's last position as its frame held it, that frame's box and time.
   std::vector<Vec3> last_;
   std::vector<std::int64_t> last_frame_;
-  std::vector<Box> boxes_;  // of each frame so far, for a grain last seen frames ago
+  std::vector<Box> boxes_;     // of each frame so far, for a grain last seen frames ago
+  std::vector<double> flows_;  // the affine flow's shear rate of each frame so far
   std::vector<double> times_;
   int dim_ = 0;
   double time_ = 0.0;

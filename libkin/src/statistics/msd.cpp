@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "kin/affine.hpp"
 #include "kin/block_average.hpp"
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
@@ -35,6 +36,7 @@ void MsdStatistic::reset() {
   grains_ = slots_ = 0;
   sums_.assign(static_cast<std::size_t>(settings_.blocks * settings_.max_lag), Sums{});
   frames_ = skipped_ = taken_ = 0;
+  flow_.reset();
   set_part(std::nullopt);
 }
 
@@ -48,6 +50,7 @@ void MsdStatistic::add(const Frame& frame, const std::string& source, std::int64
   // (The pending batch first: this frame's slot may be an origin of its frames.)
   if (frames_ - taken_ == kBatch) take_pending();
   tracker_.add(frame);
+  flow_.observe(format_number(affine_shear_rate(frame)));
   const std::int64_t k = frames_++;
   if (k == 0) dim_ = frame.dim;
   check_even_time(k, tracker_.time(), first_time_, dt_);
@@ -239,6 +242,7 @@ Table MsdStatistic::table() const {
   set_meta(t, "blocks", std::int64_t{settings_.blocks});
   set_meta(t, "fit_from", settings_.fit_from);
   set_meta(t, "drift", std::string(settings_.remove_drift ? "removed" : "kept"));
+  set_meta(t, "affine_shear_rate", flow_.text("none"));
   set_meta(t, "skipped_pairs", skipped_);
   for (int a = 0; a < dim_; ++a) {
     set_meta(t, std::string("D_") + kAxes[a], diffusion(a));
@@ -300,6 +304,7 @@ std::unique_ptr<Statistic> MsdStatistic::from_table(const Table& t) {
   r->dim_ = static_cast<int>(t.meta_number("dimension"));
   r->dt_ = t.meta_number("dt");
   r->skipped_ = static_cast<std::int64_t>(t.meta_number("skipped_pairs"));
+  if (const auto* flow = t.meta.find("affine_shear_rate"); flow && *flow != "none") r->flow_.set(*flow);
   if (t.rows() != static_cast<std::size_t>(settings.max_lag)) {
     throw Error("the table has " + std::to_string(t.rows()) + " lags, max_lag says " +
                 std::to_string(settings.max_lag));
@@ -332,6 +337,7 @@ void MsdStatistic::merge(const Statistic& other) {
   require_same("drift", o.settings_.remove_drift ? "removed" : "kept", settings_.remove_drift ? "removed" : "kept");
   require_same("dimension", std::to_string(o.dim_), std::to_string(dim_));
   require_same("dt", format_number(o.dt_), format_number(dt_));
+  flow_.merge(o.flow_, "affine_shear_rate");
   merge_part(o);
   take_pending();
   o.take_pending();

@@ -8,6 +8,7 @@
 
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
+#include "kin/pairs.hpp"
 
 namespace kin {
 
@@ -39,11 +40,15 @@ void PdfStatistic::reset() {
     if (settings_.range) e.histogram.emplace(settings_.range->first, settings_.range->second, settings_.bins);
   }
   frames_ = 0;
+  rows_.reset(), pairs_cutoff_.reset(), pairs_shear_rate_.reset();
   set_part(std::nullopt);
 }
 
 void PdfStatistic::add(const Frame& frame) {
   ++frames_;
+  const PairRows rows = pair_rows(frame);
+  rows_.observe(rows.rows);
+  if (rows.rows == "pairs") pairs_cutoff_.observe(rows.cutoff), pairs_shear_rate_.observe(rows.shear_rate);
   for (std::size_t k = 0; k < entries_.size(); ++k) {
     const std::string& name = settings_.columns[k];
     if (!frame.has(name)) throw Error("no column '" + name + "'");
@@ -100,6 +105,9 @@ Table PdfStatistic::table() const {
   set_meta(t, "statistic", std::string(kName));
   write_part(t);
   set_meta(t, "frames", frames_);
+  set_meta(t, "rows", rows_.text("grains"));
+  if (pairs_cutoff_.seen()) set_meta(t, "pairs_cutoff", pairs_cutoff_.text());
+  if (pairs_shear_rate_.seen()) set_meta(t, "pairs_shear_rate", pairs_shear_rate_.text());
   set_meta(t, "units", settings_.units.system);
   if (!unit_scales_.empty()) set_meta(t, "unit_scales", unit_scales_);
   set_meta(t, "bins", std::int64_t{settings_.bins});
@@ -170,6 +178,13 @@ std::unique_ptr<Statistic> PdfStatistic::from_table(const Table& t) {
   r->unit_scales_.clear();
   if (const auto* scales = t.meta.find("unit_scales")) r->unit_scales_ = *scales;
   r->frames_ = static_cast<std::int64_t>(t.meta_number("frames"));
+  // (Tables from before the rows were said hold grains: a pair PDF was kin-pairs | kin-pdf's.)
+  const auto* rows = t.meta.find("rows");
+  r->rows_.set(rows ? *rows : "grains");
+  for (auto [key, setting] :
+       {std::pair{"pairs_cutoff", &r->pairs_cutoff_}, {"pairs_shear_rate", &r->pairs_shear_rate_}}) {
+    if (const auto* v = t.meta.find(key)) setting->set(*v);
+  }
   r->read_part(t);
   if (r->part() && r->part()->frames() != r->frames_) {
     throw Error("frames=" + std::to_string(r->frames_) + ", but its part record holds " +
@@ -241,6 +256,9 @@ void PdfStatistic::merge(const Statistic& other) {
                unit_scales_.empty() ? "none" : unit_scales_);
   require_same("fits", theirs.fits ? "yes" : "no", mine.fits ? "yes" : "no");
   require_same("columns", join(theirs.columns), join(mine.columns));
+  rows_.merge(o.rows_, "rows");
+  pairs_cutoff_.merge(o.pairs_cutoff_, "pairs_cutoff");
+  pairs_shear_rate_.merge(o.pairs_shear_rate_, "pairs_shear_rate");
   merge_part(o);  // after the settings: their message says more
   for (std::size_t k = 0; k < entries_.size(); ++k) {
     entries_[k].moments.merge(o.entries_[k].moments);

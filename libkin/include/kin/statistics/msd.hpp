@@ -6,7 +6,8 @@
 // D = (slope of msd over the fitted lags) / 2 per component. D's error: the spread of the same
 // slope over blocks of origins (the origins split into `blocks` runs of consecutive origins
 // of the run's frames), sd / sqrt(blocks). Grain pairs (origin, origin + tau) in which a frame
-// lacks the grain take no part, and are counted. Frames must be evenly spaced in time.
+// lacks the grain take no part, and are counted. Frames must be evenly spaced in time. The affine
+// flow taken off is the frames' (kin::affine_shear_rate), its rate in the table.
 // Parts of a run split by origins (shard_k of shard_n, by stride) merge into the whole run's
 // statistic: each part is given every frame, and its part record holds its origins.
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "kin/frame_setting.hpp"
 #include "kin/statistic.hpp"
 #include "kin/statistics/lag_settings.hpp"
 #include "kin/tracking.hpp"
@@ -72,6 +74,7 @@ class MsdStatistic final : public Statistic {
 
   MsdSettings settings_;
   GrainTracker tracker_;
+  FrameSetting flow_;  // the frames' affine flow rate (kin::affine_shear_rate), in the table
   // Frames are taken in batches of kBatch (take_pending, also on every read of the sums): each
   // batch against every lag at once, a few hundred grains at a time, so that what the lags read
   // stays in the cache; frame by frame, each frame read the whole window from memory (with the

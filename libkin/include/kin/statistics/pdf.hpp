@@ -2,13 +2,16 @@
 // PdfStatistic ("pdf", kin-pdf): per column, its moments (count, NaN count, mean, standard
 // deviation with ddof 0, skewness, Pearson kurtosis) and its histogram. With a range, every
 // column's bins span it, and parts merge; without one, each column's bins span its own
-// min:max and its values are held until table() (such a statistic does not merge).
+// min:max and its values are held until table() (such a statistic does not merge). The table says
+// what its rows are (grains, or neighbour pairs with their cutoff and the images' shear rate:
+// kin::pair_rows of the frames), and a merge compares it.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "kin/frame_setting.hpp"
 #include "kin/histogram.hpp"
 #include "kin/moments.hpp"
 #include "kin/statistic.hpp"
@@ -51,7 +54,8 @@ class PdfStatistic final : public Statistic {
     std::vector<double> values;          // without one
   };
   PdfSettings settings_;
-  std::string unit_scales_;  // of a table read back: what its units took d, rho and P from
+  FrameSetting rows_, pairs_cutoff_, pairs_shear_rate_;  // from the frames (kin::pair_rows)
+  std::string unit_scales_;                              // of a table read back: what its units took d, rho and P from
   std::vector<Entry> entries_;
   std::int64_t frames_ = 0;
 };
