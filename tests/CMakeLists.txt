@@ -23,6 +23,7 @@ kin_unit_test(libkin_tests
   libkin/msd_test.cpp
   libkin/neighbours_test.cpp
   libkin/number_format_test.cpp
+  libkin/part_test.cpp
   libkin/power_law_test.cpp
   libkin/rev_test.cpp
   libkin/statistics_test.cpp

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
         // A tilted box with no shear rate (a LAMMPS dump) is refused: its
         // affine motion would count as nonaffine.
         kin::tools::resolve_shear_rate(frame, gdot, false, kin::ShearRateUse::Flow);
-        msd.add(frame, run.source.identity(), run.source.file_index());
+        msd.add(frame);
       });
     }
     for (const auto& note : msd.notes()) kin::tools::info(note);

@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
           } else {
             s.add(frame);
           }
-          if (r.per_block) r.parts[k].add(source.identity(), source.file_index());
+          if (r.per_block) r.parts[k].add(frame);
           if (!first) continue;
           if (const auto* rev_statistic = dynamic_cast<const kin::RevStatistic*>(&s);
               rev_statistic && !rev_statistic->widths_cut().empty()) {

@@ -37,8 +37,7 @@ int main(int argc, char** argv) {
     kin::VacfStatistic vacf(settings);
     kin::Frame frame;
     while (run.source.next(frame)) {
-      kin::tools::in_context_of(run.source.where(),
-                                [&] { vacf.add(frame, run.source.identity(), run.source.file_index()); });
+      kin::tools::in_context_of(run.source.where(), [&] { vacf.add(frame); });
     }
     kin::tools::write_statistic(vacf, "kin-vacf", kin::tools::inputs_text(input.paths));
     return 0;

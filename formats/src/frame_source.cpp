@@ -84,16 +84,17 @@ bool FrameSource::next(Frame& frame) {
         throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": out of memory reading it");
       }
       if (got) {
-        part_.add(reader_->identity(), file_index_);
         std::string boxed;
         try {
           boxed = options_.boxes.apply(frame);
           dimension_.check(frame);
           // (A box the user gave must hold the file's positions: they are not wrapped into it.)
           if (reader_->format() != Format::Table) place_in_box(frame, options_.boxes.gives_own_box());
+          refuse_met_twice(frame);
         } catch (const Error& e) {
           throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": " + e.what());
         }
+        part_.add(frame);
         if (!boxed.empty() && !said_box_ && options_.tell) options_.tell(false, "box: " + boxed);
         said_box_ = said_box_ || !boxed.empty();
         ++index_, ++file_index_, ++used_, ++selected_;
@@ -120,6 +121,21 @@ bool FrameSource::next(Frame& frame) {
     throw Error(what + ": no frames" + (frames.narrows() ? " selected" : ""));
   }
   return false;
+}
+
+// A frame the inputs hold twice (a glob naming dump*.txt beside dump*.vtp of the same steps, a
+// file beside its copy in another format) would count twice.
+void FrameSource::refuse_met_twice(const Frame& frame) {
+  FrameWitness witness = FrameWitness::of(frame);
+  const std::string here = reader_->name() + ": frame " + std::to_string(file_index_);
+  const auto [first, last] = met_.equal_range(witness.step);
+  for (auto it = first; it != last; ++it) {
+    if (it->second.witness.same_frame(witness)) {
+      throw Error("its frame of step " + std::to_string(witness.step) + " is " + it->second.where +
+                  "'s (the same grains and positions): the inputs hold it twice, and it would count twice");
+    }
+  }
+  met_.emplace(witness.step, Met{std::move(witness), here});
 }
 
 std::string FrameSource::where() const {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <optional>
@@ -124,6 +125,17 @@ std::unique_ptr<Reader> open_sniffed(std::string head, std::unique_ptr<ByteSourc
   return open_text(std::move(replay), name, "");
 }
 
+// An input's identity (Reader::identity): its size and a 64-bit FNV-1a hash of its first bytes
+// ("SIZE-HASH"; "stream-HASH" when the size is unknown, as for stdin).
+std::string content_identity(std::optional<std::uint64_t> size, const void* first_bytes, std::size_t count) {
+  std::uint64_t h = 14695981039346656037ull;
+  const auto* p = static_cast<const unsigned char*>(first_bytes);
+  for (std::size_t k = 0; k < count; ++k) h = (h ^ p[k]) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return (size ? std::to_string(*size) : std::string("stream")) + "-" + hex;
+}
+
 std::unique_ptr<Reader> open_source(std::unique_ptr<ByteSource> source, const std::string& name,
                                     std::optional<std::uint64_t> size,
                                     const std::function<std::unique_ptr<Reader>(const Backend&)>& binary) {
@@ -190,7 +202,9 @@ const std::vector<std::string>& Reader::warnings() const {
 }
 
 bool Reader::keeps(std::string_view column) const {
-  if (selection_.empty() || column == "x" || column == "y" || column == "z") return true;
+  // (Positions and ids always: the box and dimension may come from the positions, and a frame's
+  // identity for a statistic's part record is its ids and positions.)
+  if (selection_.empty() || column == "x" || column == "y" || column == "z" || column == "id") return true;
   return std::find(selection_.begin(), selection_.end(), column) != selection_.end();
 }
 

@@ -118,8 +118,8 @@ std::size_t place_in_box(Frame& frame, bool strict) {
   const Box& box = frame.box;
   const auto edges = box.edges();
   const Vec3 depth = box.face_distances(frame.dim);
-  // The image across y of a tilted box moves at a rate nobody has said yet.
-  const bool y_waits = !box.sheared && box.xy != 0.0;
+  // The image across y of a tilted box moves at a rate nobody has said yet: its grains' vx wait.
+  const bool y_waits = !box.sheared && box.xy != 0.0 && with_vx;
   std::size_t moved = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3 r0{x[k], y[k], frame.dim == 3 ? z[k] : box.lo[2] + 0.5 * box.length(2)};

@@ -1,108 +1,319 @@
 #include "kin/part.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 #include <cstdio>
-#include <iterator>
+#include <numeric>
+#include <optional>
+#include <tuple>
 
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
 
 namespace kin {
 
-void PartRecord::add(const std::string& source, std::int64_t index) {
-  auto& v = frames_[source];
-  // Frames come in order: appending is the common case.
-  if (v.empty() || v.back() < index) {
-    v.push_back(index);
-    return;
-  }
-  const auto at = std::lower_bound(v.begin(), v.end(), index);
-  if (at == v.end() || *at != index) v.insert(at, index);
+namespace {
+
+constexpr std::size_t kWitnessGrains = 3;
+constexpr std::size_t kRoundest = 3;
+
+// splitmix64's finaliser: the ids' hash is the sum of their mixes, so the rows' order is no matter.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
 }
 
-void PartRecord::merge(const PartRecord& other) {
-  for (const auto& [source, theirs] : other.frames_) {
-    auto& mine = frames_[source];
-    std::vector<std::int64_t> both;
-    std::set_intersection(mine.begin(), mine.end(), theirs.begin(), theirs.end(), std::back_inserter(both));
-    if (!both.empty()) {
-      throw Error("it holds frame " + std::to_string(both.front()) + " of input " + source + " (" +
-                  std::to_string(both.size()) + " frames in all) that another part holds already");
-    }
-    std::vector<std::int64_t> joined;
-    std::merge(mine.begin(), mine.end(), theirs.begin(), theirs.end(), std::back_inserter(joined));
-    mine = std::move(joined);
+bool close(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  return std::abs(a - b) <= 1e-6 * std::max(std::abs(a), std::abs(b));
+}
+
+// How round a step is: its trailing zero bits (0 is the roundest).
+int roundness(std::int64_t step) { return step == 0 ? 64 : std::countr_zero(static_cast<std::uint64_t>(step)); }
+
+// The smallest common term of two arithmetic progressions (first, last, stride > 0), if any.
+std::optional<std::int64_t> first_common(std::int64_t a0, std::int64_t a1, std::int64_t da, std::int64_t b0,
+                                         std::int64_t b1, std::int64_t db) {
+  const std::int64_t lo = std::max(a0, b0), hi = std::min(a1, b1);
+  if (lo > hi) return std::nullopt;
+  // a0 + i da = b0 + j db: solvable when gcd(da, db) divides b0 - a0 (extended Euclid for i).
+  const std::int64_t g = std::gcd(da, db);
+  const __int128 diff = static_cast<__int128>(b0) - a0;
+  if (diff % g != 0) return std::nullopt;
+  __int128 old_r = da, r = db, old_s = 1, s = 0;
+  while (r != 0) {
+    const __int128 q = old_r / r;
+    std::tie(old_r, r) = std::pair{r, old_r - q * r};
+    std::tie(old_s, s) = std::pair{s, old_s - q * s};
   }
+  const __int128 period = static_cast<__int128>(da / g) * db;  // lcm
+  const __int128 m = db / g;
+  __int128 i = (old_s * (diff / g)) % m;
+  if (i < 0) i += m;
+  __int128 x = a0 + i * da;  // a common term; the first at or above lo:
+  if (x < lo) x += ((lo - x + period - 1) / period) * period;
+  if (x > lo) x -= ((x - lo) / period) * period;
+  if (x < lo) x += period;
+  if (x > hi) return std::nullopt;
+  return static_cast<std::int64_t>(x);
+}
+
+std::string hex(std::uint64_t v) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+  return text;
+}
+
+// A value for the record: 9 significant digits hold what a comparison to 1e-6 needs.
+std::string short_number(double v) {
+  if (std::isnan(v)) return "nan";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", v);
+  return text;
+}
+
+std::string witness_text(const FrameWitness& w) {
+  std::string out = "[" + std::to_string(w.step) + " t=" + short_number(w.time) + " n=" + std::to_string(w.count) +
+                    " ids=" + hex(w.ids) + " r=";
+  for (std::size_t k = 0; k < w.values.size(); ++k) out += (k ? "/" : "") + short_number(w.values[k]);
+  return out + "]";
+}
+
+std::string describe_steps(std::int64_t first, std::int64_t last) {
+  return first == last ? "step " + std::to_string(first)
+                       : "steps " + std::to_string(first) + " to " + std::to_string(last);
+}
+
+}  // namespace
+
+FrameWitness FrameWitness::of(const Frame& frame) {
+  FrameWitness w;
+  w.step = frame.step;
+  w.time = frame.time;
+  w.count = static_cast<std::int64_t>(frame.size());
+  const std::size_t n = frame.size();
+  std::vector<std::size_t> rows;
+  if (frame.has("id") && frame.column("id").type() == ColumnType::Integer) {
+    const auto id = frame.integer("id");
+    for (const auto v : id) w.ids += mix(static_cast<std::uint64_t>(v));
+    w.ids |= 1;  // (never 0, which says "no ids")
+    // The grains of the smallest ids, whatever the rows' order.
+    rows.resize(n);
+    std::iota(rows.begin(), rows.end(), std::size_t{0});
+    const std::size_t keep = std::min(kWitnessGrains, n);
+    std::partial_sort(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(keep), rows.end(),
+                      [&](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+    rows.resize(keep);
+  } else {
+    for (std::size_t k = 0; k < std::min(kWitnessGrains, n); ++k) rows.push_back(k);
+  }
+  std::vector<std::string> columns;
+  if (frame.has("x") && frame.has("y")) {
+    columns = {"x", "y"};
+    if (frame.dim == 3 && frame.has("z")) columns.push_back("z");
+  } else {
+    for (const Column& c : frame.columns()) {
+      if (c.type() == ColumnType::Real && columns.size() < 3) columns.push_back(c.name);
+    }
+  }
+  std::vector<std::span<const double>> values;
+  for (const auto& c : columns) {
+    if (frame.column(c).type() == ColumnType::Real) values.push_back(frame.real(c));
+  }
+  for (const std::size_t row : rows) {
+    for (const auto& v : values) w.values.push_back(v[row]);
+  }
+  return w;
+}
+
+bool FrameWitness::same_frame(const FrameWitness& o) const {
+  if (step != o.step || count != o.count || ids != o.ids || values.size() != o.values.size()) return false;
+  if (!close(time, o.time)) return false;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (!close(values[k], o.values[k])) return false;
+  }
+  return true;
+}
+
+void PartRecord::add(const Frame& frame) { add(FrameWitness::of(frame)); }
+
+void PartRecord::add(const FrameWitness& w) {
+  if (!runs_.empty()) {
+    Run& r = runs_.back();
+    const bool one = r.first == r.last;
+    if (w.step > r.last && (one || w.step - r.last == r.stride)) {
+      if (one) r.stride = w.step - r.first;
+      r.last = w.step;
+      // The roundest steps after the first frame's (the earliest of equally round ones), roundest
+      // first: a merge meets another part's at one likely.
+      auto& kept = r.witnesses;
+      kept.push_back(w);
+      std::stable_sort(kept.begin() + 1, kept.end(),
+                       [](const auto& a, const auto& b) { return roundness(a.step) > roundness(b.step); });
+      if (kept.size() > 1 + kRoundest) kept.pop_back();
+      return;
+    }
+  }
+  runs_.push_back(Run{w.step, w.step, 1, {w}});
 }
 
 std::int64_t PartRecord::frames() const {
   std::int64_t n = 0;
-  for (const auto& [source, v] : frames_) n += static_cast<std::int64_t>(v.size());
+  for (const Run& r : runs_) n += r.frames();
   return n;
+}
+
+std::string PartRecord::overlap(const Run& a, const Run& b) {
+  const auto common = first_common(a.first, a.last, a.stride, b.first, b.last, b.stride);
+  if (!common) return "";
+  // Of the same grains? Their witnesses' counts and ids say (a run's frames may differ in count).
+  const FrameWitness &wa = a.witnesses.front(), &wb = b.witnesses.front();
+  if (wa.count != wb.count || wa.ids != wb.ids) {
+    bool other_grains = true;
+    for (const auto& x : a.witnesses) {
+      for (const auto& y : b.witnesses) other_grains = other_grains && (x.count != y.count || x.ids != y.ids);
+    }
+    if (other_grains) return "";
+  }
+  for (const auto& x : a.witnesses) {
+    for (const auto& y : b.witnesses) {
+      if (x.step != y.step) continue;
+      if (!x.same_frame(y)) return "";  // a frame of both steps that differs: another run (a replica)
+      return "it holds the frame of step " + std::to_string(x.step) + " (" + std::to_string(x.count) +
+             " grains, the same ids and positions) that another part holds already (of " +
+             describe_steps(a.first, a.last) + " here, " + describe_steps(b.first, b.last) + " there)";
+    }
+  }
+  return "it holds frames of " + describe_steps(a.first, a.last) + " and another part of " +
+         describe_steps(b.first, b.last) + " (both from step " + std::to_string(*common) + ", " +
+         std::to_string(wa.count) +
+         " grains, the same ids), and no step of both is witnessed to tell two runs apart: refused rather than "
+         "counted twice (parts of two runs merge when they hold a frame of the same step)";
+}
+
+void PartRecord::merge(const PartRecord& other) {
+  for (const Run& theirs : other.runs_) {
+    for (const Run& mine : runs_) {
+      const std::string why = overlap(theirs, mine);
+      if (!why.empty()) throw Error(why);
+    }
+  }
+  runs_.insert(runs_.end(), other.runs_.begin(), other.runs_.end());
 }
 
 std::string PartRecord::to_text() const {
   std::string out;
-  for (const auto& [source, v] : frames_) {
-    if (!out.empty()) out += ';';
-    out += source;
-    out += '@';
-    // Runs of equal strides: 0-9 (stride 1), 1-97/4, a lone index as it is.
-    for (std::size_t k = 0; k < v.size();) {
-      std::size_t end = k + 1;
-      const std::int64_t stride = end < v.size() ? v[end] - v[k] : 1;
-      while (end < v.size() && v[end] - v[end - 1] == stride) ++end;
-      if (k > 0) out += ',';
-      out += std::to_string(v[k]);
-      if (end - k > 1) {
-        out += '-' + std::to_string(v[end - 1]);
-        if (stride != 1) out += '/' + std::to_string(stride);
-      }
-      k = end;
-    }
+  for (const Run& r : runs_) {
+    if (!out.empty()) out += " | ";
+    out += std::to_string(r.first) + ":" + std::to_string(r.last) + ":" + std::to_string(r.stride);
+    for (const auto& w : r.witnesses) out += " " + witness_text(w);
   }
   return out;
 }
 
-PartRecord PartRecord::from_text(const std::string& text) {
-  PartRecord r;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find(';', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string item = text.substr(start, end - start);
-    const auto at = item.rfind('@');
-    if (at == std::string::npos || at == 0) throw Error("part record '" + item + "' has no SOURCE@FRAMES");
-    const std::string source = item.substr(0, at);
-    std::size_t p = at + 1;
-    while (p < item.size()) {
-      std::size_t q = item.find(',', p);
-      if (q == std::string::npos) q = item.size();
-      const std::string run = item.substr(p, q - p);
-      const auto dash = run.find('-'), slash = run.find('/');
-      const auto first = parse_int(run.substr(0, std::min(dash, run.size())));
-      const auto last = dash == std::string::npos ? first : parse_int(run.substr(dash + 1, slash - dash - 1));
-      const auto stride =
-          slash == std::string::npos ? std::optional<std::int64_t>(1) : parse_int(run.substr(slash + 1));
-      if (!first || !last || !stride || *stride < 1 || *last < *first || *first < 0 ||
-          (*last - *first) / *stride > 1000000000) {
-        throw Error("part record: '" + run + "' is not FIRST[-LAST[/STRIDE]]");
-      }
-      for (std::int64_t k = *first; k <= *last; k += *stride) r.add(source, k);
-      p = q + 1;
-    }
-    start = end + 1;
+namespace {
+
+// Reads a record's text, failing with one message for any malformation.
+class RecordText {
+ public:
+  explicit RecordText(const std::string& text) : text_(text) {}
+  bool done() {
+    skip_spaces();
+    return at_ == text_.size();
   }
-  return r;
+  bool take(char c) {
+    skip_spaces();
+    if (at_ < text_.size() && text_[at_] == c) {
+      ++at_;
+      return true;
+    }
+    return false;
+  }
+  void expect(char c) {
+    if (!take(c)) fail();
+  }
+  void expect(std::string_view word) {
+    skip_spaces();
+    if (text_.compare(at_, word.size(), word) != 0) fail();
+    at_ += word.size();
+  }
+  std::string token(std::string_view stops) {
+    skip_spaces();
+    const std::size_t start = at_;
+    while (at_ < text_.size() && stops.find(text_[at_]) == std::string_view::npos && text_[at_] != ' ') ++at_;
+    if (at_ == start) fail();
+    return text_.substr(start, at_ - start);
+  }
+  std::int64_t integer(std::string_view stops) {
+    const auto v = parse_int(token(stops));
+    if (!v) fail();
+    return *v;
+  }
+  double real(std::string_view stops) {
+    const std::string t = token(stops);
+    if (t == "nan") return std::numeric_limits<double>::quiet_NaN();
+    const auto v = parse_double(t);
+    if (!v) fail();
+    return *v;
+  }
+  [[noreturn]] void fail() const {
+    throw Error("part record: cannot read it at '" + printable(text_.substr(at_, 40)) +
+                "' (expected FIRST:LAST:STRIDE [STEP t=TIME n=COUNT ids=HEX r=V/V/...] ... | ...)");
+  }
+
+ private:
+  void skip_spaces() {
+    while (at_ < text_.size() && text_[at_] == ' ') ++at_;
+  }
+  const std::string& text_;
+  std::size_t at_ = 0;
+};
+
+}  // namespace
+
+PartRecord PartRecord::from_text(const std::string& text) {
+  PartRecord record;
+  RecordText in(text);
+  while (!in.done()) {
+    if (!record.runs_.empty()) in.expect('|');
+    Run r;
+    r.first = in.integer(":");
+    in.expect(':');
+    r.last = in.integer(":");
+    in.expect(':');
+    r.stride = in.integer("[|");
+    if (r.last < r.first || r.stride < 1 || (r.last - r.first) % r.stride != 0) in.fail();
+    while (in.take('[')) {
+      FrameWitness w;
+      w.step = in.integer("]");
+      in.expect("t=");
+      w.time = in.real("]");
+      in.expect("n=");
+      w.count = in.integer("]");
+      in.expect("ids=");
+      const std::string ids = in.token("]");
+      char* end = nullptr;
+      w.ids = std::strtoull(ids.c_str(), &end, 16);
+      if (ids.size() != 16 || end != ids.c_str() + 16) in.fail();
+      in.expect("r=");
+      if (!in.take(']')) {
+        do {
+          w.values.push_back(in.real("/]"));
+        } while (in.take('/'));
+        in.expect(']');
+      }
+      if (w.step < r.first || w.step > r.last || (w.step - r.first) % r.stride != 0) in.fail();
+      r.witnesses.push_back(std::move(w));
+    }
+    if (r.witnesses.empty() || r.witnesses.front().step != r.first) in.fail();
+    record.runs_.push_back(std::move(r));
+  }
+  return record;
 }
 
-std::string content_identity(std::optional<std::uint64_t> size, const void* first_bytes, std::size_t count) {
-  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64
-  const auto* p = static_cast<const unsigned char*>(first_bytes);
-  for (std::size_t k = 0; k < count; ++k) h = (h ^ p[k]) * 1099511628211ull;
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return (size ? std::to_string(*size) : std::string("stream")) + "-" + hex;
-}
+bool operator==(const PartRecord& a, const PartRecord& b) { return a.to_text() == b.to_text(); }
 
 }  // namespace kin

@@ -97,21 +97,15 @@ class PyStatistic {
     about_frame(f, [&] {
       if (auto* msd = dynamic_cast<MsdStatistic*>(&s)) {
         resolve_shear_rate(f.frame, gdot_);
-        return without_gil([&] { add_timed(*msd, f); });
+        return without_gil([&] { msd->add(f.frame); });
       }
-      if (auto* vacf = dynamic_cast<VacfStatistic*>(&s)) return without_gil([&] { add_timed(*vacf, f); });
+      if (auto* vacf = dynamic_cast<VacfStatistic*>(&s)) return without_gil([&] { vacf->add(f.frame); });
       without_gil([&] { s.add(f.frame); });
-      // The part record: which frames of which inputs it holds, as the tool's table says. A
-      // frame made in Python has no input: the statistic then holds no record (it merges
-      // without the check, as tables of a kin before part records do).
-      if (f.identity.empty()) {
-        anonymous_ = true;
-        s.set_part(std::nullopt);
-      } else if (!anonymous_) {
-        PartRecord part = s.part().value_or(PartRecord{});
-        part.add(f.identity, f.index);
-        s.set_part(std::move(part));
-      }
+      // The part record: which frames it holds, by what they hold (as the tool's table says),
+      // whether the frame was read or made in Python.
+      PartRecord part = s.part().value_or(PartRecord{});
+      part.add(f.frame);
+      s.set_part(std::move(part));
     });
     empty_ = false;
     if (inputs_.empty()) {
@@ -125,12 +119,10 @@ class PyStatistic {
     get().merge(other.get());
     empty_ = empty_ && other.empty_;
     if (inputs_.empty()) inputs_ = other.inputs_;
-    anonymous_ = anonymous_ || other.anonymous_;
   }
   void reset() {
     get().reset();
     get().set_part(std::nullopt);
-    anonymous_ = false;
     empty_ = true;
     inputs_.clear();
   }
@@ -166,17 +158,8 @@ class PyStatistic {
   void set_gdot(ShearRateChoice gdot) { gdot_ = gdot; }
 
  private:
-  template <class S>
-  void add_timed(S& s, const PyFrame& f) {
-    if (f.identity.empty()) {
-      s.add(f.frame);
-    } else {
-      s.add(f.frame, f.identity, f.index);
-    }
-  }
   std::unique_ptr<Statistic> statistic_;
   std::string tool_, inputs_;
-  bool anonymous_ = false;
   bool empty_ = true;  // nothing added or merged since it was made or reset
   ShearRateChoice gdot_;
 };

@@ -55,12 +55,13 @@ TEST_P(ColumnSelection, KeepsTheAskedColumnsAndPositionsWithTheirValues) {
   const auto full = test::read_all(path);
   const auto some = read_selected(path, {"vy", "mol"});
   ASSERT_EQ(some.size(), full.size());
-  // A dump also keeps vz, which decides whether its frames are 2D.
-  std::vector<std::string> keep{"x", "y", "z", "vy", "mol"};
+  // The ids are always kept (they identify a frame); a dump also keeps vz, which decides whether
+  // its frames are 2D.
+  std::vector<std::string> keep{"id", "x", "y", "z", "vy", "mol"};
   if (c.format == Format::LammpsDump) keep.push_back("vz");
   for (std::size_t k = 0; k < full.size(); ++k) {
     EXPECT_FALSE(some[k].has("vx"));
-    EXPECT_FALSE(some[k].has("id"));
+    EXPECT_TRUE(some[k].has("id"));
     EXPECT_FALSE(some[k].has("radius"));
     EXPECT_EQ(some[k], without_unkept(full[k], keep)) << "frame " << k;
   }

@@ -36,7 +36,8 @@ expect_stderr "kin-info: error: dir.pvd: adir is a directory, not a VTK file"
 mkdir -p small
 if mount -t tmpfs -o size=64k tmpfs small 2> /dev/null; then
   "$TOOLS/kin-convert" -q s.xyz big.xyz
-  for _ in 1 2 3 4 5 6; do cat big.xyz; done > bigger.xyz
+  # (Six copies at other steps: the same frame twice is refused as counted twice.)
+  for k in 1 2 3 4 5 6; do sed "s/Timestep=\([0-9]*\)/Timestep=\1$k/" big.xyz; done > bigger.xyz
   expect_status 1 "$TOOLS/kin-convert" bigger.xyz small/full.h5
   expect_one_line
   expect_stderr_has "small/full.h5"

@@ -51,7 +51,7 @@ expect_status 0 "$TOOLS/kin-convert" s.dump link.xyz
 [ -L link.xyz ] && [ "$(head -1 target.xyz)" = 121 ] && pass || fail "the symlink's target was not replaced"
 
 # 3. A forgotten output: the series' last file (kin sees it as OUT) is refused.
-for n in 100 200 300; do "$TOOLS/kin-convert" -q s.dump --frames 0 "dump.$n.txt" --to lammps; done
+for n in 100 200 300; do "$TOOLS/kin-convert" -q s.dump --frames $((n / 100 - 1)) "dump.$n.txt" --to lammps; done
 save dump.300.txt
 expect_status 2 "$TOOLS/kin-convert" dump.100.txt dump.200.txt dump.300.txt
 expect_stderr "kin-convert: error: dump.300.txt looks like the next file of the inputs' series (dump.100.txt, ...): did you forget the output? (--force writes over it)"

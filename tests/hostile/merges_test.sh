@@ -33,4 +33,50 @@ expect_stderr "kin-merge: error: g2.tsv: rows differs: grains here, pairs in the
 grep -qx '# rows=pairs' piped.tsv && grep -qx '# pairs_cutoff=1.1' piped.tsv && grep -qx '# pairs_shear_rate=0.1' piped.tsv &&
   pass || fail "kin-pairs | kin-pdf does not say its rows: $(grep -E 'rows|pairs_' piped.tsv)"
 
+# 4. The same frames counted twice: a file and the same bytes from stdin, a run's extended XYZ
+# and its .kinf, a copy in single precision; a glob over two formats of one run's snapshots.
+pdf() { "$TOOLS/kin-pdf" -q -c vx --bins 4 --range -1:1 "$@"; }
+pdf s.xyz > file.tsv
+pdf - < s.xyz > stdin.tsv
+expect_status 1 "$TOOLS/kin-merge" file.tsv stdin.tsv
+expect_stderr_has "kin-merge: error: stdin.tsv: it holds the frame of step 10769 (200 grains, the same ids and positions) that another part holds already"
+"$TOOLS/kin-convert" -q s.xyz s.kinf
+pdf s.kinf > kinf.tsv
+expect_status 1 "$TOOLS/kin-merge" file.tsv kinf.tsv
+expect_stderr_has "that another part holds already"
+# (copy.py IN OUT single|replica: x and y in single precision, or moved by 1e-3: another run.)
+cat > copy.py <<'PY'
+import sys
+import numpy as np
+lines, out, k = open(sys.argv[1]).read().split("\n"), [], 0
+while k < len(lines) and lines[k]:
+    n = int(lines[k])
+    out += lines[k:k + 2]
+    for row in lines[k + 2:k + 2 + n]:
+        f = row.split()
+        for j in (2, 3):
+            v = float(f[j])
+            f[j] = repr(float(np.float32(v))) if sys.argv[3] == "single" else repr(v + 1e-3)
+        out.append(" ".join(f))
+    k += 2 + n
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PY
+/usr/bin/python3 copy.py s.xyz single.xyz single
+pdf single.xyz > single.tsv
+expect_status 1 "$TOOLS/kin-merge" file.tsv single.tsv
+expect_stderr_has "that another part holds already"
+# A run of another seed (the same steps and grains, elsewhere) merges, and parts by --frames.
+/usr/bin/python3 copy.py s.xyz replica.xyz replica
+pdf replica.xyz > replica.tsv
+expect_status 0 "$TOOLS/kin-merge" file.tsv replica.tsv
+grep -qx '# frames=6' "$work/out" && pass || fail "a replica's frames did not add up: $(grep frames= "$work/out")"
+pdf --frames 0:2 s.kinf > first.tsv && pdf --frames 2: - < s.xyz > rest.tsv
+expect_status 0 "$TOOLS/kin-merge" first.tsv rest.tsv
+mkdir -p glob
+"$TOOLS/kin-convert" -q --frames 0 s.xyz glob/dump10769.txt --to lammps
+"$TOOLS/kin-convert" -q --frames 0 s.xyz glob/dump10769.vtp && rm -f glob/dump10769_boundingBox.vt?
+expect_status 1 "$TOOLS/kin-pdf" -q -c vx 'glob/dump10769.txt' 'glob/dump10769.vtp'
+expect_one_line
+expect_stderr_has "its frame of step 10769 is glob/dump10769.txt: frame 0's (the same grains and positions): the inputs hold it twice"
+
 finish

@@ -55,21 +55,21 @@ nans=$(awk 'NR == 2 { n = split($0, f, ":"); } NR > 2 && NR <= 202 && $0 ~ /nan/
 expect_stderr_has "from NaN velocities"
 reported=$(grep -o 'NaN: [0-9]* with too few neighbours, [0-9]* near singular, [0-9]* from' "$work/err" | awk '{ print $2 + $7 + $10 }')
 [ "$reported" = "$nans" ] && pass || fail "kin-gradient reported $reported NaN grains, wrote $nans: $(cat "$work/err")"
-# 12. kin-merge: what identifies a part is in its table (# part=: the input's size and first
-# bytes' hash, the frames taken), so a copy, the same table through stdin, an edited count,
-# reordered rows or other unit scales are refused; parts of one file by --frames still merge.
+# 12. kin-merge: what identifies a part is in its table (# part=: the frames taken, by what they
+# hold), so a copy, the same table through stdin, an edited count, reordered rows or other unit
+# scales are refused; parts of one file by --frames still merge.
 pdf() { "$TOOLS/kin-pdf" -q -c vx --bins 4 --range -1:1 "$@"; }
 pdf --frames 0:2 s.xyz > f01.tsv && pdf --frames 2:3 s.xyz > f2.tsv
 expect_status 0 "$TOOLS/kin-merge" f01.tsv f2.tsv
 grep -qx '# frames=3' "$work/out" && pass || fail "parts by --frames do not merge to 3 frames"
 cp f01.tsv copy.tsv
 expect_status 1 "$TOOLS/kin-merge" f01.tsv copy.tsv
-expect_stderr_has "kin-merge: error: copy.tsv: it holds frame 0 of input"
+expect_stderr_has "kin-merge: error: copy.tsv: it holds the frame of step 10769 (200 grains, the same ids and positions) that another part holds already"
 expect_status 1 bash -o pipefail -c "cat f01.tsv | '$TOOLS/kin-merge' - f01.tsv"
 expect_stderr_has "that another part holds already"
 pdf --frames 1:3 s.xyz > f12.tsv
 expect_status 1 "$TOOLS/kin-merge" f01.tsv f12.tsv
-expect_stderr_has "kin-merge: error: f12.tsv: it holds frame 1 of input"
+expect_stderr_has "kin-merge: error: f12.tsv: it holds the frame of step 11748 (200 grains, the same ids and positions) that another part holds already"
 sed 's/^# vx.count=400$/# vx.count=4000/' f01.tsv > edited.tsv
 grep -q 'vx.count=4000' edited.tsv && pass || fail "the test's edit did not happen: $(grep vx.count f01.tsv)"
 expect_status 1 "$TOOLS/kin-merge" f2.tsv edited.tsv
@@ -87,7 +87,7 @@ expect_status 2 "$TOOLS/kin-merge" --into A A B
 
 # 13. kin-blocks: the same table twice, and blocks of unequal length, are refused.
 expect_status 1 "$TOOLS/kin-blocks" -k vx.std f01.tsv f01.tsv f2.tsv
-expect_stderr_has "f01.tsv: it holds frame 0 of input"
+expect_stderr_has "f01.tsv: it holds the frame of step 10769"
 pdf s.xyz > all3.tsv && pdf --frames 0 s.dump > one.tsv
 expect_status 1 "$TOOLS/kin-blocks" -k vx.std all3.tsv one.tsv
 expect_stderr "kin-blocks: error: blocks of unequal length: one.tsv holds 1 frames, all3.tsv 3 (equal blocks to within a frame: --shard K/B --shard-by block)"

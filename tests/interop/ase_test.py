@@ -21,7 +21,8 @@ with tempfile.TemporaryDirectory() as tmp:
     cell = [[10.0, 0.0, 0.0], [2.5, 8.0, 0.0], [0.5, -1.0, 6.0]]
     frames = []
     for k in range(3):
-        atoms = ase.Atoms("Ar" * 20, positions=rng.uniform(0, 5, (20, 3)), cell=cell, pbc=True)
+        # (Inside the cell: kin wraps positions into it, as the next check shows.)
+        atoms = ase.Atoms("Ar" * 20, scaled_positions=rng.uniform(0, 1, (20, 3)), cell=cell, pbc=True)
         atoms.set_velocities(rng.normal(size=(20, 3)))
         atoms.info["pressure"] = 1.5 + k
         frames.append(atoms)
@@ -46,6 +47,19 @@ with tempfile.TemporaryDirectory() as tmp:
         check(list(b.pbc) == [True, True, True], f"pbc {b.pbc}")
         check(np.array_equal(a.arrays["momenta"], b.arrays["momenta"]), f"momenta differ in frame {k}")
         check(b.info.get("pressure") == 1.5 + k, f"info {b.info}")
+
+    # Positions outside a periodic cell come back wrapped into it (issue 34, item 6), as ASE's own
+    # wrap puts them (to round-off: ASE goes through fractional coordinates, kin moves by edges).
+    outside = ase.Atoms("Ar" * 20, positions=rng.uniform(-8, 16, (20, 3)), cell=cell, pbc=True)
+    outside_file = os.path.join(tmp, "outside.xyz")
+    ase.io.write(outside_file, outside, format="extxyz")
+    subprocess.run([f"{tools}/kin-convert", "-q", outside_file, ours], check=True)
+    wrapped = ase.io.read(outside_file, format="extxyz")
+    moved = np.any(wrapped.get_scaled_positions(wrap=False) >= 1) or np.any(wrapped.get_scaled_positions(wrap=False) < 0)
+    wrapped.wrap()
+    check(moved, "the test's atoms are all inside the cell")
+    check(np.allclose(ase.io.read(ours, format="extxyz").get_positions(), wrapped.get_positions(), rtol=0, atol=1e-12),
+          "positions outside the cell are not wrapped as ASE wraps them")
 
     # A 2D kin frame from a LAMMPS-style dump: ASE sees z = 0 and the triclinic cell.
     text = ("ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS xy xz yz pp pp pp\n"

@@ -21,7 +21,8 @@ with tempfile.TemporaryDirectory() as tmp:
     lines = []
     positions, velocities = [], []
     for k in range(frames):
-        pos = rng.uniform(0, 9, (n, 3))
+        # Inside the cell (kin wraps positions into it): fractional coordinates through its edges.
+        pos = rng.uniform(0, 1, (n, 3)) @ np.array([[10.0, 0, 0], [1.0, 9.0, 0], [0, 0, 8.0]])
         vel = rng.normal(size=(n, 3))
         positions.append(pos)
         velocities.append(vel)

@@ -267,13 +267,16 @@ with tempfile.TemporaryDirectory() as tmp:
         print("note: meshio not installed; its files not tested")
 
     # kin's own files through VTK's readers: every column, every bit.
+    # (The positions inside the tilted cell: kin wraps positions into it.)
+    inside = positions.copy()
+    inside[:, 0] = 0.75 * positions[:, 0] + 0.25 * positions[:, 1]
     source = "kin_source.xyz"
     with open(source, "w") as f:
         f.write(f"{n}\nLattice=\"10 0 0 2.5 10 0 0 0 10\" Properties=id:I:1:pos:R:3:velo:R:3:radius:R:1:eps_s:R:1 "
                 f"pbc=\"T T T\" Time=1.5 Timestep=300 shear_rate=0.25\n")
         eps = rng.normal(size=n)
         for i in range(n):
-            f.write(f"{ids[i]} {positions[i,0]!r} {positions[i,1]!r} {positions[i,2]!r} {velocities[i,0]!r} "
+            f.write(f"{ids[i]} {inside[i,0]!r} {inside[i,1]!r} {inside[i,2]!r} {velocities[i,0]!r} "
                     f"{velocities[i,1]!r} {velocities[i,2]!r} {radii[i]!r} {eps[i]!r}\n")
     for ext in ("vtp", "vtu"):
         r = run("kin-convert", source, f"kin.{ext}")
@@ -283,7 +286,7 @@ with tempfile.TemporaryDirectory() as tmp:
         reader.Update()
         out = reader.GetOutput()
         pts = numpy_support.vtk_to_numpy(out.GetPoints().GetData())
-        check(np.array_equal(pts, positions), f"kin.{ext}: points differ through VTK")
+        check(np.array_equal(pts, inside), f"kin.{ext}: points differ through VTK")
         pd = out.GetPointData()
         for name, want in (("v", velocities), ("radius", radii), ("eps_s", eps), ("id", ids)):
             a = pd.GetArray(name)

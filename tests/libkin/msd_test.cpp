@@ -8,6 +8,7 @@
 #include <random>
 
 #include "kin/error.hpp"
+#include "support/parts.hpp"
 
 namespace kin {
 namespace {
@@ -201,7 +202,7 @@ TEST(Msd, PartsOfTheOriginsMergeIntoTheWholeRun) {
       for (int a = 0; a < 2; ++a) EXPECT_NEAR(m.msd(a, lag), all.msd(a, lag), 1e-12 * all.msd(a, lag)) << n;
     }
     for (int a = 0; a < 2; ++a) EXPECT_NEAR(m.diffusion(a), all.diffusion(a), 1e-12 * all.diffusion(a));
-    EXPECT_EQ(m.part(), all.part());
+    test::expect_same_frames(m.part(), all.part());
   }
 }
 

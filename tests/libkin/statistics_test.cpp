@@ -22,6 +22,7 @@
 #include "kin/statistics/pdf.hpp"
 #include "kin/statistics/rev.hpp"
 #include "kin/statistics/zones.hpp"
+#include "support/parts.hpp"
 
 namespace kin {
 namespace {
@@ -165,6 +166,11 @@ void expect_same_table(const Table& want, const Table& got, const std::string& w
   for (std::size_t k = 0; k < want.meta.entries().size(); ++k) {
     const auto& [key, value] = want.meta.entries()[k];
     EXPECT_EQ(key, got.meta.entries()[k].first) << what;
+    // (Part records hold a run each part: the same frames, test::expect_same_frames says.)
+    if (key == "part") {
+      test::expect_same_frames(read_part(got), read_part(want));
+      continue;
+    }
     EXPECT_TRUE(near(value, got.meta.entries()[k].second))
         << what << ": " << key << " = " << value << " whole, " << got.meta.entries()[k].second << " merged";
   }
@@ -236,7 +242,7 @@ TEST_F(StatisticsOfARun, PartsMergedThroughTheRegistryGiveTheTablesOfTheWholeRun
     for (std::size_t p = 1; p < parts.size(); ++p) merged->merge(*read_statistic(through_text(parts[p][s]->table())));
     const Table want = whole[s]->table();
     expect_same_table(want, merged->table(), std::string(whole[s]->name()));
-    EXPECT_EQ(merged->part(), whole[s]->part()) << whole[s]->name();
+    test::expect_same_frames(merged->part(), whole[s]->part());
   }
 }
 

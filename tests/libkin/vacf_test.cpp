@@ -9,6 +9,7 @@
 
 #include "kin/error.hpp"
 #include "kin/statistics/msd.hpp"
+#include "support/parts.hpp"
 
 namespace kin {
 namespace {
@@ -104,7 +105,7 @@ TEST(Vacf, PartsOfTheOriginsMergeIntoTheWholeRun) {
     for (std::int64_t lag = 0; lag <= 8; ++lag) {
       EXPECT_NEAR(m.correlation(0, lag), whole.correlation(0, lag), 1e-12 * std::abs(whole.correlation(0, 0))) << n;
     }
-    EXPECT_EQ(m.part(), whole.part());
+    test::expect_same_frames(m.part(), whole.part());
   }
 }
 

@@ -92,7 +92,7 @@ def test_a_frame_twice_is_refused_in_a_merge(gradients):
     a, b = kin.Pdf("eps_s", range=(-3, 3)), kin.Pdf("eps_s", range=(-3, 3))
     table_of(a, gradients)
     table_of(b, gradients, frames=1)
-    with pytest.raises(kin.Error, match="frame 1"):
+    with pytest.raises(kin.Error, match="frame of step [0-9]+ .* that another part holds already"):
         a.merge(b)
 
 
@@ -154,7 +154,8 @@ def test_uncorrelated_gaussian_velocities_have_kurtosis_3_and_a_pair_std_of_sqrt
     g, p = grains.table().attrs, pairs.table().attrs
     assert g["vx.kurtosis"] == pytest.approx(3, abs=0.1) and g["vy.kurtosis"] == pytest.approx(3, abs=0.1)
     assert p["dvy.std"] / g["vy.std"] == pytest.approx(np.sqrt(2), rel=0.03)
-    assert "# part=" not in grains.table_text()  # a frame made in Python comes from no input
+    # A frame made in Python is recorded by what it holds, as a frame read is.
+    assert "# part=0:0:1 [0 t=nan n=40000 ids=0000000000000000 r=" in grains.table_text()
 
 
 def test_errors_are_the_tools_messages(flow2d):

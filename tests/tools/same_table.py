@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """same_table.py A B: exit 0 when two kin tables agree, 1 (with the first difference) otherwise.
 
-The '# inputs=' line is ignored (a merged table names its parts). Every other line must have
+The '# inputs=' and '# part=' lines are ignored (a merged table names its parts, and its part
+record holds a run of frames per part where the whole run's holds one: tests/tools/kin_merge_test.sh
+checks that the whole run then merges with neither). Every other line must have
 the same words; integers (no '.', 'e', 'inf' or 'nan' on either side) must be equal, reals to 1e-12
 relative, which is the promise kin-merge makes for sums added in another order. Reals that
 come from a cancellation (a mean of zero-mean values, ~1e-18) are compared to 1e-14 absolute.
@@ -14,7 +16,7 @@ SPLIT = re.compile(r"([\t=,: ])")
 
 def words(path):
     with open(path) as f:
-        return [line.rstrip("\n") for line in f if not line.startswith("# inputs=")]
+        return [line.rstrip("\n") for line in f if not line.startswith(("# inputs=", "# part="))]
 
 
 def is_integer(w):

@@ -43,8 +43,8 @@ class DimensionCheck {
 // - along a periodic axis a grain outside is moved to its image inside (vx follows across a
 //   Lees-Edwards face: the image moves at the shear velocity). Across the y face of a box that is
 //   tilted but has no shear rate (a LAMMPS dump of a sheared run before --gdot) the image's
-//   velocity is unknown: such grains stay where they are until the rate is set, when
-//   kin::resolve_shear_rate places them.
+//   velocity is unknown: where the frame has velocities such grains stay where they are until the
+//   rate is set, when kin::resolve_shear_rate places them.
 // - along a non-periodic axis a grain may lie outside by its radius (a grain pressed into a wall)
 //   and round-off; further out the frame is refused, naming the grain.
 // With `strict` (a box the user gave, which the file's positions must fit), every axis is a

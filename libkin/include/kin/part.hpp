@@ -1,38 +1,66 @@
 #pragma once
-// What part of which inputs a statistic holds (DESIGN.md: "A merge refuses a part it has seen"):
-// per input, an identity of its content and the indices of the frames taken from it. Parts of
-// one file split by --frames or --shard hold disjoint frames and merge; a table given twice, a
-// copy of it, the same part through stdin, or two runs over overlapping frames do not.
+// What frames a statistic holds (DESIGN.md: frames are identified by what they hold, not by the
+// file they came from), so that a merge refuses the same frames met twice: a table given twice, a
+// copy, the same part through stdin, a run's extended XYZ beside its .kinf, a Float32 VTK copy of
+// a text dump. Parts of one run split by --frames or --shard hold other frames and merge; so do
+// runs of other seeds over the same steps (their grains are elsewhere).
 #include <cstdint>
-#include <map>
-#include <optional>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "kin/frame.hpp"
+
 namespace kin {
+
+// One frame as its content identifies it: step, time, grain count, a hash of its ids (the same
+// whatever the rows' order; 0 for a frame without ids) and the positions of up to three grains
+// (those of the smallest ids, else the first rows; a frame without positions, a table read as
+// frames, gives its first real columns' first values). Two witnesses are of the same frame when
+// step, count and ids are equal and the time and positions agree to 1e-6 relative: a copy in
+// single precision is the frame, a replica of another seed is not.
+struct FrameWitness {
+  std::int64_t step = 0;
+  double time = std::numeric_limits<double>::quiet_NaN();
+  std::int64_t count = 0;
+  std::uint64_t ids = 0;
+  std::vector<double> values;
+
+  static FrameWitness of(const Frame& frame);
+  bool same_frame(const FrameWitness& other) const;
+};
 
 class PartRecord {
  public:
-  // Frame `index` (counted from 0 in its input) of the input whose identity is `source`.
-  void add(const std::string& source, std::int64_t index);
-  // Adds other's frames; throws kin::Error naming the input and the first frame both hold.
+  // A frame taken, in the order the frames come: consecutive frames whose steps advance by the
+  // same stride make one run (a whole trajectory is one), recorded by its steps and the witnesses
+  // of its first frame and of its three roundest steps (the most trailing zero bits), so that two
+  // parts over overlapping steps likely share a witnessed step.
+  void add(const Frame& frame);
+  void add(const FrameWitness& witness);
+  // Adds other's runs; throws kin::Error when both hold a frame: a step of both of runs of the
+  // same grains (count and ids) whose witnesses at a step of both agree, or where no step of both
+  // is witnessed (then they cannot be told apart, and are refused rather than counted twice).
   void merge(const PartRecord& other);
-  bool empty() const { return frames_.empty(); }
+  bool empty() const { return runs_.empty(); }
   std::int64_t frames() const;
 
-  // "SOURCE@A-B/S,C,...;SOURCE@..." (runs of indices with a stride), sources in order; "" when
-  // empty. from_text throws kin::Error on a malformed record.
+  // "FIRST:LAST:STRIDE [STEP t=TIME n=COUNT ids=HEX r=V/V/...] [...] | ..." (runs in order);
+  // "" when empty. from_text throws kin::Error on a malformed record.
   std::string to_text() const;
   static PartRecord from_text(const std::string& text);
 
-  friend bool operator==(const PartRecord&, const PartRecord&) = default;
+  friend bool operator==(const PartRecord&, const PartRecord&);
 
  private:
-  std::map<std::string, std::vector<std::int64_t>> frames_;  // sorted, no repeats
+  struct Run {
+    std::int64_t first = 0, last = 0, stride = 1;
+    std::vector<FrameWitness> witnesses;  // the first frame's, then the roundest steps' (up to 3)
+    std::int64_t frames() const { return (last - first) / stride + 1; }
+  };
+  // Why runs a (this part's) and b (another's) hold the same frames, or "" when they do not.
+  static std::string overlap(const Run& a, const Run& b);
+  std::vector<Run> runs_;
 };
-
-// An input's identity for a PartRecord: its size and a 64-bit FNV-1a hash of its first bytes
-// ("SIZE-HASH"; "stream-HASH" when the size is unknown, as for stdin).
-std::string content_identity(std::optional<std::uint64_t> size, const void* first_bytes, std::size_t count);
 
 }  // namespace kin

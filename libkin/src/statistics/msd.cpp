@@ -44,9 +44,7 @@ int MsdStatistic::block_of(std::int64_t origin) const {
   return origin_block(origin, settings_.blocks, settings_.run_frames);
 }
 
-void MsdStatistic::add(const Frame& frame) { add(frame, "frames", frames_); }
-
-void MsdStatistic::add(const Frame& frame, const std::string& source, std::int64_t index) {
+void MsdStatistic::add(const Frame& frame) {
   // (The pending batch first: this frame's slot may be an origin of its frames.)
   if (frames_ - taken_ == kBatch) take_pending();
   tracker_.add(frame);
@@ -55,7 +53,7 @@ void MsdStatistic::add(const Frame& frame, const std::string& source, std::int64
   if (k == 0) dim_ = frame.dim;
   check_even_time(k, tracker_.time(), first_time_, dt_);
   const bool mine = k % settings_.shard_n == settings_.shard_k - 1 && (!settings_.first_origin_only || k == 0);
-  if (mine) own_part().add(source, index);
+  if (mine) own_part().add(frame);  // the part record holds the origins
   if (k == 0) {
     grains_ = tracker_.ids().size();
     slots_ = static_cast<std::size_t>(settings_.max_lag + kBatch);

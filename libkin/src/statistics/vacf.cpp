@@ -42,9 +42,7 @@ int VacfStatistic::block_of(std::int64_t origin) const {
   return origin_block(origin, settings_.blocks, settings_.run_frames);
 }
 
-void VacfStatistic::add(const Frame& frame) { add(frame, "frames", frames_); }
-
-void VacfStatistic::add(const Frame& frame, const std::string& source, std::int64_t index) {
+void VacfStatistic::add(const Frame& frame) {
   if (!frame.has("id")) throw Error("the frame has no id column: grains are followed by id");
   for (const auto& c : settings_.columns) {
     if (!frame.has(c)) throw Error("no column '" + c + "'");
@@ -78,7 +76,7 @@ void VacfStatistic::add(const Frame& frame, const std::string& source, std::int6
   }
   if (common == 0) throw Error("the frame has no id in common with the first frame");
   if (k % settings_.shard_n == settings_.shard_k - 1) {
-    own_part().add(source, index);
+    own_part().add(frame);  // the part record holds the origins
   }
   window_.push_back(std::move(now));
   if (static_cast<std::int64_t>(window_.size()) > settings_.max_lag + 1) window_.pop_front();

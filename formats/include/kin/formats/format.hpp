@@ -72,15 +72,16 @@ class Reader {
   virtual const std::vector<std::string>& notes() const;
   virtual const std::vector<std::string>& warnings() const;
   const std::string& name() const { return name_; }
-  // What identifies the input's content (kin::content_identity of its size and first bytes),
-  // for the part record of the statistics made from it; set by open_reader.
+  // What identifies the input's content (its size and a hash of its first bytes), set by
+  // open_reader. (Statistics identify frames by what they hold instead: kin/part.hpp.)
   const std::string& identity() const { return identity_; }
   void set_identity(std::string identity) { identity_ = std::move(identity); }
 
   // Frames read after this need hold only these columns (empty, the default: all of them),
   // so that a tool that reads three columns of ten does not pay for parsing ten. The
-  // positions x, y, z are always kept (the box and the dimension may be worked out from
-  // them); a reader may keep more (tables keep all). What is passed over is not parsed:
+  // positions x, y, z and the ids are always kept (the box and the dimension may be worked out
+  // from the positions, and ids and positions identify a frame: kin/part.hpp); a reader may keep
+  // more (tables keep all). What is passed over is not parsed:
   // a bad number there goes unnoticed, a missing field does not.
   void select_columns(std::vector<std::string> columns) { selection_ = std::move(columns); }
   // Whether frames keep `column` (when the input has it).

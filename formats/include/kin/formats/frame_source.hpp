@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "kin/formats/box_override.hpp"
@@ -75,7 +76,8 @@ class FrameSource {
   std::int64_t index() const { return index_ - 1; }
   // "INPUT: frame K" of the last frame, to put before a message about it.
   std::string where() const;
-  // The frames returned so far: a statistic's part.
+  // The frames returned so far, by what they hold: a statistic's part. A frame the inputs hold
+  // twice (the same step, grains and positions: a glob over two formats of one run) is an error.
   const PartRecord& part() const { return part_; }
   // The last frame's input identity and index in that input (for part records of one's own:
   // blocks of the frames).
@@ -101,8 +103,14 @@ class FrameSource {
   std::int64_t used_ = 0;
   std::int64_t selected_ = 0;                      // frames the selection held so far
   std::int64_t block_first_ = 0, block_end_ = -1;  // shard by blocks: this part's selected frames
+  void refuse_met_twice(const Frame& frame);
   PartRecord part_;
   DimensionCheck dimension_;  // over all the inputs: a run holds one dimension
+  struct Met {
+    FrameWitness witness;
+    std::string where;
+  };
+  std::unordered_multimap<std::int64_t, Met> met_;  // the frames read so far, by step
   bool said_box_ = false;
 };
 

@@ -37,9 +37,6 @@ class MsdStatistic final : public Statistic {
 
   std::string_view name() const override { return kName; }
   void add(const Frame& frame) override;
-  // The same, the frame being `index` of the input whose identity is `source`: the part record
-  // holds the frames that are this statistic's origins (add(frame) records them as "frames").
-  void add(const Frame& frame, const std::string& source, std::int64_t index);
   void merge(const Statistic& other) override;
   void reset() override;
   Table table() const override;

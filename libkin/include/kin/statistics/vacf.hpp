@@ -30,7 +30,6 @@ class VacfStatistic final : public Statistic {
 
   std::string_view name() const override { return kName; }
   void add(const Frame& frame) override;
-  void add(const Frame& frame, const std::string& source, std::int64_t index);
   void merge(const Statistic& other) override;
   void reset() override;
   Table table() const override;
