@@ -33,6 +33,9 @@ class ExtXyzReader : public Reader {
     std::int64_t n = 0;
     if (!read_count(n)) return false;
     frame.clear();
+    // A file without Timestep= (ASE writes none) numbers its frames as VTK and MercuryDPM files
+    // are: each frame is then told apart from the others by its step (kin/part.hpp).
+    frame.step = index_++;
     const std::string comment(in_->expect("the comment line of an extended XYZ frame"));
     std::vector<Property> props;
     bool has_lattice = false;
@@ -87,6 +90,7 @@ class ExtXyzReader : public Reader {
     std::int64_t n = 0;
     if (!read_count(n)) return false;
     in_->skip_lines(n + 1, "the rest of an extended XYZ frame");
+    ++index_;
     return true;
   }
 
@@ -246,6 +250,7 @@ class ExtXyzReader : public Reader {
 
  private:
   std::unique_ptr<LineReader> in_;
+  std::int64_t index_ = 0;  // of the next frame in the file
   int said_dim_ = 0;     // the dimension= of the frame being read, 0 when it has none
   int decided_dim_ = 0;  // for frames without dimension=: by the first of them
   std::vector<std::string> notes_;
