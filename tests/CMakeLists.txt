@@ -63,7 +63,8 @@ kin_unit_test(formats_tests
   formats/column_selection_test.cpp
   formats/mercury_test.cpp
   formats/table_test.cpp
-  formats/vtk_box_files_test.cpp)
+  formats/vtk_box_files_test.cpp
+  formats/wide_files_test.cpp)
 
 # End-to-end tests of the tools: shell scripts given the build's tool folder, and pipelines
 # checked against the library.

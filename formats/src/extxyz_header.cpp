@@ -1,5 +1,6 @@
 #include "extxyz_header.hpp"
 
+#include "kin/name_index.hpp"
 #include "kin/number_format.hpp"
 
 namespace kin::formats {
@@ -97,13 +98,11 @@ std::optional<std::vector<Property>> parse_properties(std::string_view value, st
                "' in Properties";
       return std::nullopt;
     }
-    for (const auto& p : props) {
-      if (p.name == parts[k]) {
-        *error = "Properties names '" + std::string(parts[k]) + "' twice";
-        return std::nullopt;
-      }
-    }
     props.push_back({std::string(parts[k]), type[0], static_cast<int>(*count)});
+  }
+  if (const auto twice = first_repeated(props, [](const Property& p) -> std::string_view { return p.name; })) {
+    *error = "Properties names '" + props[*twice].name + "' twice";
+    return std::nullopt;
   }
   return props;
 }

@@ -9,6 +9,7 @@
 #include "box_codec.hpp"
 #include "extxyz_header.hpp"
 #include "kin/error.hpp"
+#include "kin/name_index.hpp"
 #include "kin/number_format.hpp"
 #include "row_parser.hpp"
 #include "vector_names.hpp"
@@ -16,6 +17,11 @@
 namespace kin::formats {
 
 namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
 
 bool iequals(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
@@ -126,13 +132,11 @@ class ExtXyzReader : public Reader {
     std::optional<std::vector<double>> lattice, origin;
     std::optional<std::string> pbc;
     said_dim_ = 0;
-    for (std::size_t k = 0; k < kv->size(); ++k) {
-      for (std::size_t j = 0; j < k; ++j) {
-        // ASE keeps the last of a repeated key, other readers the first: neither is safe.
-        if (iequals((*kv)[j].first, (*kv)[k].first)) {
-          in_->fail("key '" + printable((*kv)[k].first) + "' is given twice in the comment line");
-        }
-      }
+    // ASE keeps the last of a repeated key, other readers the first: neither is safe.
+    std::vector<std::string> keys;
+    for (const auto& entry : *kv) keys.push_back(lower(entry.first));
+    if (const auto twice = first_repeated(keys, [](std::string_view k) { return k; })) {
+      in_->fail("key '" + printable((*kv)[*twice].first) + "' is given twice in the comment line");
     }
     for (const auto& [key, value] : *kv) {
       if (iequals(key, "Lattice")) {
@@ -205,11 +209,11 @@ class ExtXyzReader : public Reader {
         if (p.type == 'I') kind = SlotKind::Integer;
         if (p.type == 'S') kind = SlotKind::Text;
         if (p.type == 'L') kind = SlotKind::Logical;
-        for (const Slot& s : slots) {
-          if (s.column == column) in_->fail("column '" + column + "' appears twice in Properties");
-        }
         slots.push_back({p.count == 1 ? p.name : p.name + "[" + column + "]", column, kind});
       }
+    }
+    if (const auto twice = first_repeated(slots, [](const Slot& s) -> std::string_view { return s.column; })) {
+      in_->fail("column '" + slots[*twice].column + "' appears twice in Properties");
     }
     skip_unkept(slots, *this);
     return slots;

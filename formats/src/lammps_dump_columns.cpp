@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "kin/error.hpp"
+#include "kin/name_index.hpp"
 #include "kin/number_format.hpp"
 
 namespace kin::formats {
@@ -54,12 +55,13 @@ DumpLayout DumpLayout::parse(const std::string& columns, LineReader& where, cons
   if (where.peek(peeked) && peeked.substr(0, 5) != "ITEM:") first_row = split_fields(peeked);
   const auto names = split_fields(columns);
   if (names.empty()) where.fail("ITEM: ATOMS names no columns");
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (names[i] == names[j]) where.fail("column '" + std::string(names[i]) + "' is named twice in ITEM: ATOMS");
-    }
+  const auto same = [](std::string_view n) { return n; };
+  NameIndex index;
+  for (const auto name : names) {
+    if (index.find(names, same, name)) where.fail("column '" + std::string(name) + "' is named twice in ITEM: ATOMS");
+    index.add(names, same);
   }
-  auto has = [&](std::string_view n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+  auto has = [&](std::string_view n) { return index.find(names, same, n).has_value(); };
   const PositionStyle* style = nullptr;
   for (const auto& s : kPositionStyles) {
     if (has(s.names[0]) && has(s.names[1])) {
@@ -73,6 +75,7 @@ DumpLayout DumpLayout::parse(const std::string& columns, LineReader& where, cons
     layout.has_z_ = has(style->names[2]);
   }
   const bool has_radius = has("radius");
+  layout.slots_.reserve(names.size());
   for (const auto name : names) {
     Slot f{std::string(name), std::string(name), SlotKind::Real};
     if (is_integer_column(name)) {

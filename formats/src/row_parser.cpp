@@ -22,6 +22,8 @@ namespace {
 RowParser::RowParser(const std::vector<Slot>& slots, Frame& frame, std::string row_name)
     : slots_(slots), what_(std::move(row_name)) {
   // Create every column first: adding one may move the others' Column objects.
+  frame.reserve(frame.columns().size() + slots.size());
+  targets_.reserve(slots.size());
   for (const Slot& s : slots) {
     if (s.kind == SlotKind::Skip) continue;
     const bool integer = s.kind == SlotKind::Integer || s.kind == SlotKind::Logical;

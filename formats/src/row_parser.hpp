@@ -24,7 +24,7 @@ struct Slot {
 class RowParser {
  public:
   // Creates (or finds) every slot's column in frame, already sized. row_name names a row in
-  // messages ("ATOMS line").
+  // messages ("ATOMS line"). The slots must outlive the parser.
   RowParser(const std::vector<Slot>& slots, Frame& frame, std::string row_name);
   // Parses row i from text that is line `line_number` of in; throws "name:line: ..." on a bad
   // token or a wrong field count. Rows are independent: threads may parse different rows.
@@ -38,7 +38,9 @@ class RowParser {
     std::int64_t* integer = nullptr;
     std::string* text = nullptr;
   };
-  std::vector<Slot> slots_;  // a copy: callers pass temporaries
+  // Not a copy (72 bytes a column, as much again as the frame's own at 10^5 columns): the
+  // slots outlive the parser, a reader's member or read_rows' argument.
+  const std::vector<Slot>& slots_;
   std::vector<Target> targets_;
   std::string what_;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "kin/error.hpp"
+#include "kin/name_index.hpp"
 #include "kin/number_format.hpp"
 
 namespace kin::formats {
@@ -81,10 +82,10 @@ TableHeader read_table_header(LineReader& in) {
     for (const auto name : split_row(line, h.tabs)) {
       const auto n = trim(name);
       if (n.empty()) in.fail("an empty column name in the table's line of names");
-      if (std::find(h.names.begin(), h.names.end(), n) != h.names.end()) {
-        in.fail("column '" + printable(n) + "' is named twice in the table's line of names");
-      }
       h.names.emplace_back(n);
+    }
+    if (const auto twice = first_repeated(h.names, [](std::string_view n) { return n; })) {
+      in.fail("column '" + printable(h.names[*twice]) + "' is named twice in the table's line of names");
     }
     if (types) {
       for (const auto t : split_fields(*types)) {

@@ -1,7 +1,10 @@
-// kin tables (kin/formats/table.hpp) read as frames: each frame holds up to kRows rows, columns
+// kin tables (kin/formats/table.hpp) read as frames: each frame holds up to kRows rows (fewer
+// when that is over kCells cells: a table of 10^5 columns would take 52 GB a frame), columns
 // of the table's types (a table that does not say them: real where its first row holds a
 // number, else text), and the '# key=value' header lines as metadata, so that the frame tools
 // (kin-pdf, kin-fit) read tables too.
+#include <algorithm>
+
 #include "backends.hpp"
 #include "kin/error.hpp"
 #include "row_parser.hpp"
@@ -12,6 +15,7 @@ namespace kin::formats {
 namespace {
 
 constexpr std::size_t kRows = 1 << 16;
+constexpr std::size_t kCells = std::size_t{1} << 22;  // 32 MB of numbers
 
 SlotKind slot_kind(ColumnType type) {
   switch (type) {
@@ -47,11 +51,12 @@ class TableReader : public Reader {
     frame.clear();
     frame.meta = header_.meta;
     frame.box.periodic = {false, false, false};
-    frame.resize(kRows);
+    const std::size_t most = std::clamp<std::size_t>(kCells / std::max<std::size_t>(slots_.size(), 1), 1, kRows);
+    frame.resize(most);
     RowParser rows(slots_, frame, "table row");
     std::size_t n = 0;
     std::string_view line;
-    while (n < kRows && in_->next(line)) {
+    while (n < most && in_->next(line)) {
       if (trim(line).empty()) continue;
       if (line.front() == '#') in_->fail("a '#' line among the rows (a table's header lines come first)");
       if (header_.tabs) {

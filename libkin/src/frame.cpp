@@ -16,6 +16,9 @@ namespace {
 constexpr std::array<std::string_view, 12> kCanonical = {"id", "type", "x",      "y",      "z",      "vx",
                                                          "vy", "vz",   "radius", "omegax", "omegay", "omegaz"};
 
+const std::string& key_of(const Metadata::Entry& e) { return e.first; }
+const std::string& name_of(const Column& c) { return c.name; }
+
 template <class T>
 std::span<T> typed(Column& c, ColumnType want) {
   if (c.type() != want) {
@@ -56,22 +59,19 @@ std::optional<int> canonical_rank(std::string_view name) {
 }
 
 void Metadata::set(std::string key, std::string value) {
-  for (auto& [k, v] : entries_) {
-    if (k == key) {
-      v = std::move(value);
-      return;
-    }
+  if (const auto i = index_.find(entries_, key_of, key)) {
+    entries_[*i].second = std::move(value);
+    return;
   }
   entries_.emplace_back(std::move(key), std::move(value));
+  index_.add(entries_, key_of);
 }
 
 void Metadata::set(std::string key, double value) { set(std::move(key), format_number(value)); }
 
 const std::string* Metadata::find(std::string_view key) const {
-  for (const auto& [k, v] : entries_) {
-    if (k == key) return &v;
-  }
-  return nullptr;
+  const auto i = index_.find(entries_, key_of, key);
+  return i ? &entries_[*i].second : nullptr;
 }
 
 std::optional<double> Metadata::number(std::string_view key) const {
@@ -83,7 +83,12 @@ std::optional<double> Metadata::number(std::string_view key) const {
 }
 
 void Metadata::erase(std::string_view key) {
-  std::erase_if(entries_, [key](const Entry& e) { return e.first == key; });
+  if (std::erase_if(entries_, [key](const Entry& e) { return e.first == key; }) > 0) index_.rebuild(entries_, key_of);
+}
+
+void Metadata::clear() {
+  entries_.clear();
+  index_.clear();
 }
 
 void Frame::resize(std::size_t n) {
@@ -100,6 +105,7 @@ void Frame::clear() {
     }
   }
   columns_.clear();
+  index_.clear();
   meta.clear();
   n_ = 0;
   step = 0;
@@ -108,12 +114,7 @@ void Frame::clear() {
   dim = 3;
 }
 
-std::optional<std::size_t> Frame::index_of(std::string_view name) const {
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
-    if (columns_[i].name == name) return i;
-  }
-  return std::nullopt;
-}
+std::optional<std::size_t> Frame::index_of(std::string_view name) const { return index_.find(columns_, name_of, name); }
 
 const Column& Frame::column(std::string_view name) const {
   const auto i = index_of(name);
@@ -155,7 +156,14 @@ Column& Frame::add(std::string_view name, ColumnType type) {
       return !r || *r > *rank;
     });
   }
-  return *columns_.insert(pos, std::move(c));
+  if (pos == columns_.end()) {
+    columns_.push_back(std::move(c));
+    index_.add(columns_, name_of);
+    return columns_.back();
+  }
+  const auto inserted = columns_.insert(pos, std::move(c));
+  index_.rebuild(columns_, name_of);  // the columns after it moved
+  return *inserted;
 }
 
 std::span<double> Frame::add_real(std::string_view name) {
@@ -167,13 +175,16 @@ std::span<std::int64_t> Frame::add_integer(std::string_view name) {
 }
 
 void Frame::remove(std::string_view name) {
-  std::erase_if(columns_, [name](const Column& c) { return c.name == name; });
+  if (std::erase_if(columns_, [name](const Column& c) { return c.name == name; }) > 0) {
+    index_.rebuild(columns_, name_of);
+  }
 }
 
 void Frame::select(const std::vector<std::string>& names) {
   for (const auto& n : names) column(n);  // throws on a missing one
   std::erase_if(columns_,
                 [&](const Column& c) { return std::find(names.begin(), names.end(), c.name) == names.end(); });
+  index_.rebuild(columns_, name_of);
 }
 
 std::span<const double> Frame::real(std::string_view name) const {

@@ -10,6 +10,8 @@ namespace kin {
 
 namespace {
 
+const std::string& name_of(const Column& c) { return c.name; }
+
 template <class T>
 const std::vector<T>& typed(const Column& c, ColumnType want) {
   if (c.type() != want) {
@@ -27,14 +29,10 @@ std::vector<std::string> Table::names() const {
   return out;
 }
 
-bool Table::has(std::string_view name) const {
-  return std::any_of(columns_.begin(), columns_.end(), [name](const Column& c) { return c.name == name; });
-}
+bool Table::has(std::string_view name) const { return index_.find(columns_, name_of, name).has_value(); }
 
 const Column& Table::column(std::string_view name) const {
-  for (const auto& c : columns_) {
-    if (c.name == name) return c;
-  }
+  if (const auto i = index_.find(columns_, name_of, name)) return columns_[*i];
   std::string have;
   for (const auto& c : columns_) have += (have.empty() ? "" : ", ") + c.name;
   throw Error("no column '" + std::string(name) + "' in the table (it has " + (have.empty() ? "none" : have) + ")");
@@ -50,6 +48,7 @@ Column& Table::add(std::string name, ColumnType type) {
   }
   c.resize(rows());
   columns_.push_back(std::move(c));
+  index_.add(columns_, name_of);
   return columns_.back();
 }
 

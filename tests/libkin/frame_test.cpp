@@ -97,5 +97,51 @@ TEST(Metadata, KeepsInsertionOrderAndParsesNumbers) {
   EXPECT_THROW(m.number("name"), Error);
 }
 
+// Past a few dozen names, columns and keys are found through an index (kin/name_index.hpp):
+// every change to the list keeps it right, and a copy has its own.
+TEST(Frame, ColumnsAreFoundByNameAmongThousandsAfterEveryKindOfChange) {
+  Frame f;
+  f.resize(2);
+  for (int k = 0; k < 1000; ++k) f.add_real("c" + std::to_string(k))[0] = k;
+  f.add_integer("id");  // canonical: before the others, every position after it moves
+  f.add_real("x");
+  ASSERT_EQ(f.columns().size(), 1002u);
+  EXPECT_EQ(f.columns()[0].name, "id");
+  EXPECT_EQ(f.columns()[1].name, "x");
+  for (int k = 0; k < 1000; k += 37) EXPECT_EQ(f.real("c" + std::to_string(k))[0], k);
+  EXPECT_FALSE(f.has("c1000"));
+  EXPECT_EQ(f.add_real("c500")[0], 500.0);  // the existing one, not a second
+  EXPECT_EQ(f.columns().size(), 1002u);
+  f.remove("c3");
+  EXPECT_FALSE(f.has("c3"));
+  EXPECT_EQ(f.real("c999")[0], 999.0);
+  const Frame copy = f;
+  f.clear();
+  EXPECT_FALSE(f.has("c999"));
+  EXPECT_EQ(copy.real("c999")[0], 999.0);
+  std::vector<std::string> kept;
+  for (int k = 100; k < 200; ++k) kept.push_back("c" + std::to_string(k));
+  Frame g = copy;
+  g.select(kept);
+  EXPECT_EQ(g.columns().size(), 100u);
+  EXPECT_EQ(g.real("c150")[0], 150.0);
+  EXPECT_FALSE(g.has("c99"));
+}
+
+TEST(Metadata, KeysAreFoundAmongThousandsAndStayUnique) {
+  Metadata m;
+  for (int k = 0; k < 1000; ++k) m.set("k" + std::to_string(k), std::to_string(k));
+  m.set("k7", std::string("seven"));
+  EXPECT_EQ(m.entries().size(), 1000u);
+  EXPECT_EQ(*m.find("k7"), "seven");
+  m.erase("k8");
+  EXPECT_FALSE(m.has("k8"));
+  EXPECT_EQ(*m.find("k999"), "999");
+  Metadata other = m;
+  EXPECT_TRUE(other == m);
+  other.set("k9", std::string("nine"));
+  EXPECT_FALSE(other == m);
+}
+
 }  // namespace
 }  // namespace kin

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "kin/box.hpp"
+#include "kin/name_index.hpp"
 
 namespace kin {
 
@@ -51,11 +52,12 @@ class Metadata {
   void erase(std::string_view key);
   const std::vector<Entry>& entries() const { return entries_; }
   bool empty() const { return entries_.empty(); }
-  void clear() { entries_.clear(); }
-  friend bool operator==(const Metadata&, const Metadata&) = default;
+  void clear();
+  friend bool operator==(const Metadata& a, const Metadata& b) { return a.entries_ == b.entries_; }
 
  private:
   std::vector<Entry> entries_;  // insertion order, keys unique
+  NameIndex index_;             // of entries_' keys
 };
 
 class Frame {
@@ -69,6 +71,8 @@ class Frame {
   std::size_t size() const { return n_; }
   // Sets the particle count; every column is resized (new entries zero or empty).
   void resize(std::size_t n);
+  // Room for this many columns, so that adding them moves none (a reader adding 10^5).
+  void reserve(std::size_t columns) { columns_.reserve(columns); }
   // Removes all columns and metadata. Their storage is kept for the columns added next (a
   // reader filling the same Frame frame after frame allocates nothing after the first).
   void clear();
@@ -115,6 +119,7 @@ class Frame {
   };
   std::size_t n_ = 0;
   std::vector<Column> columns_;
+  NameIndex index_;  // of columns_' names
   Spares spares_;
 };
 

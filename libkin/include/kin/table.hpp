@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kin/frame.hpp"
+#include "kin/name_index.hpp"
 
 namespace kin {
 
@@ -52,6 +53,7 @@ class Table {
 
  private:
   std::deque<Column> columns_;
+  NameIndex index_;  // of columns_' names
 };
 
 }  // namespace kin
