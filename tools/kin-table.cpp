@@ -91,7 +91,7 @@ std::vector<std::size_t> selected_rows(const kin::Table& table, const Selection&
 // "NEW=OLD" or "NAME" items of -c: (output name, column of the table).
 std::vector<std::pair<std::string, std::string>> output_columns(const std::string& list) {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& item : kin::tools::split_list(list)) {
+  for (const auto& item : kin::tools::column_list("--columns", list)) {
     const auto eq = item.find('=');
     if (eq == 0 || eq + 1 == item.size())
       throw CLI::ValidationError("--columns", "'" + item + "' is not NAME or NEW=OLD");
@@ -101,7 +101,6 @@ std::vector<std::pair<std::string, std::string>> output_columns(const std::strin
       out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
     }
   }
-  if (out.empty()) throw CLI::ValidationError("--columns", "names no column");
   return out;
 }
 
@@ -123,19 +122,35 @@ kin::Table subtable(const kin::Table& table, const std::vector<std::pair<std::st
   return out;
 }
 
-// The rows of a and b with the same key, a's columns then b's others (a name both have, but
-// the key, gets b's as NAME_2). Rows in a's order; a key twice in b is an error.
-kin::Table join(const kin::Table& a, const kin::Table& b, const std::string& key) {
-  const kin::Column& ka = a.column(key);
-  if (!b.has(key)) throw kin::Error("the second table has no column '" + key + "'");
-  const kin::Column& kb = b.column(key);
+// A table's name in messages.
+std::string shown(const std::string& path) { return path == "-" ? "stdin" : path; }
+
+// A column of a table, or an error naming the table's file.
+const kin::Column& column_of(const kin::Table& table, const std::string& path, const std::string& name) {
+  try {
+    return table.column(name);
+  } catch (const kin::Error& e) {
+    throw kin::Error(shown(path) + ": " + e.what());
+  }
+}
+
+// The rows of a and b (read from the files path_a and path_b, which errors name) with the same
+// key, a's columns then b's others (a name both have, but the key, gets b's as NAME_2). Rows
+// in a's order; a key twice in b is an error.
+kin::Table join(const kin::Table& a, const std::string& path_a, const kin::Table& b, const std::string& path_b,
+                const std::string& key) {
+  const kin::Column& ka = column_of(a, path_a, key);
+  const kin::Column& kb = column_of(b, path_b, key);
   std::vector<std::size_t> rows_a, rows_b;
   for (std::size_t i = 0; i < a.rows(); ++i) {
     const std::string k = cell_text(ka, i);
     std::optional<std::size_t> found;
     for (std::size_t j = 0; j < b.rows(); ++j) {
       if (!matches(kb, j, k)) continue;
-      if (found) throw kin::Error("the second table has " + key + "=" + k + " twice");
+      if (found) {
+        throw kin::Error(shown(path_b) + ": two rows have " + key + "=" + k +
+                         " (--join needs each key once in the second table)");
+      }
       found = j;
     }
     if (found) rows_a.push_back(i), rows_b.push_back(*found);
@@ -193,19 +208,20 @@ int main(int argc, char** argv) {
       throw CLI::ValidationError("tables",
                                  join_key.empty() ? "give one table (two with --join)" : "--join takes two tables");
     }
+    const auto wanted_keys = keys.empty() ? std::vector<std::string>() : kin::tools::column_list("--keys", keys);
     const kin::Table table = kin::formats::read_table(paths[0]);
+    if (!join_key.empty()) {  // its errors name the table they are about
+      kin::tools::TableWriter out("kin-table", output);
+      out.meta("inputs", kin::tools::inputs_text(paths, "tables"));
+      out.write(join(table, paths[0], kin::formats::read_table(paths[1]), paths[1], join_key));
+      out.close();
+      return 0;
+    }
     std::string text;
     try {
-      if (!join_key.empty()) {
-        kin::tools::TableWriter out("kin-table", output);
-        out.meta("inputs", kin::tools::inputs_text(paths, "tables"));
-        out.write(join(table, kin::formats::read_table(paths[1]), join_key));
-        out.close();
-        return 0;
-      }
       if (!keys.empty()) {
         std::vector<std::string> values;
-        for (const auto& key : kin::tools::split_list(keys)) values.push_back(table.meta_text(key));
+        for (const auto& key : wanted_keys) values.push_back(table.meta_text(key));
         text = kin::join(values, '\t') + "\n";
       } else if (!index.empty()) {
         const auto all = table.names();
@@ -233,7 +249,7 @@ int main(int argc, char** argv) {
         }
       }
     } catch (const kin::Error& e) {
-      throw kin::Error((paths[0] == "-" ? std::string("stdin") : paths[0]) + ": " + e.what());
+      throw kin::Error(shown(paths[0]) + ": " + e.what());
     }
     kin::formats::TextFile out(output);
     out.write(text);

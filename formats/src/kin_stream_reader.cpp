@@ -127,9 +127,15 @@ class KinStreamReader : public Reader {
         crc32_z(0L, reinterpret_cast<const Bytef*>(record_.data()), kin_stream::kRecordHead + length));
     if (crc != stored) throw Error(where() + " is damaged: its checksum does not match its bytes");
     if (tag == kin_stream::kEndTag) {
+      // DESIGN.md: the end record's payload is one u64. Its checksum matched: the writer wrote
+      // it so (another program's bug, or not kin's stream), but it counts nothing.
+      if (length != 8) {
+        throw Error(name() + ": the end record is damaged: its payload is " + std::to_string(length) +
+                    " bytes, not 8 (one u64, the count of frames)");
+      }
       std::uint64_t count = 0;
-      if (length == 8) std::memcpy(&count, record_.data() + kin_stream::kRecordHead, 8);
-      if (length != 8 || count != static_cast<std::uint64_t>(frames_)) {
+      std::memcpy(&count, record_.data() + kin_stream::kRecordHead, 8);
+      if (count != static_cast<std::uint64_t>(frames_)) {
         throw Error(name() + ": the end record counts " + std::to_string(count) + " frames, the stream held " +
                     std::to_string(frames_));
       }

@@ -95,6 +95,12 @@ std::string_view LineReader::expect(std::string_view what) {
   return line;
 }
 
+void LineReader::skip_byte_order_mark() {
+  constexpr std::string_view kMark = "\xEF\xBB\xBF";
+  std::string_view line;
+  if (line_ == 0 && pos_ == 0 && peek(line) && line.starts_with(kMark)) pos_ += kMark.size();
+}
+
 void LineReader::skip_lines(std::int64_t n, std::string_view what) {
   std::string_view line;
   for (std::int64_t i = 0; i < n; ++i) {

@@ -31,6 +31,8 @@ class LineReader {
   const std::vector<std::string_view>& next_batch(std::size_t max, std::int64_t& first_line);
   // Skips n lines quickly; throws like expect() when the input ends first.
   void skip_lines(std::int64_t n, std::string_view what);
+  // At the start of the input, passes over a UTF-8 byte order mark (EF BB BF) if there is one.
+  void skip_byte_order_mark();
 
   // A last line without its '\n' is an error naming it, not a complete line: for formats whose
   // writers end every line (LAMMPS's dump, extended XYZ), where such a line is a file cut in

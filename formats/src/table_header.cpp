@@ -43,9 +43,17 @@ TableHeader read_table_header(LineReader& in) {
   std::string_view line;
   std::optional<std::string> types;
   std::int64_t types_line = 0;
+  // Each header key and its line: a key given twice has no one value (other readers keep the
+  // first or the last).
+  std::vector<std::pair<std::string, std::int64_t>> key_lines;
+  NameIndex keys;
+  const auto key_of = [](const std::pair<std::string, std::int64_t>& k) -> std::string_view { return k.first; };
   // The words of the last '#' line that is no "key=value": LAMMPS's fix ave/time names its
   // columns so ("# TimeStep v_mu v_phi"), and its first row of numbers follows.
   std::vector<std::string> comment_words;
+  // pandas (to_csv(encoding="utf-8-sig")) and Excel start a UTF-8 file with a byte order mark;
+  // it is passed over, as pandas reads with utf-8-sig, not taken as part of a name or a key.
+  in.skip_byte_order_mark();
   while (in.peek(line)) {
     if (trim(line).empty() || line.front() == '#') in.next(line);
     if (trim(line).empty()) continue;
@@ -60,6 +68,12 @@ TableHeader read_table_header(LineReader& in) {
       if (eq == std::string_view::npos || eq == 0) continue;
       const auto key = body.substr(0, eq);
       if (key.find_first_of(" \t") != std::string_view::npos) continue;
+      if (const auto first = keys.find(key_lines, key_of, key)) {
+        in.fail("header key '" + printable(key) + "' is given twice (first on line " +
+                std::to_string(key_lines[*first].second) + ")");
+      }
+      key_lines.emplace_back(key, in.line_number());
+      keys.add(key_lines, key_of);
       if (key == "types") {
         types = std::string(body.substr(eq + 1));
         types_line = in.line_number();

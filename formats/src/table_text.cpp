@@ -162,13 +162,14 @@ void write_table(const Table& table, const std::string& path) {
   out.close();
 }
 
-TableWriter::TableWriter(std::string_view tool, const std::string& path) : out_(path) {
+TableWriter::TableWriter(std::string_view tool, const std::string& path) : out_(path), keys_{"tool", "version"} {
   append_header_line(buf_, "tool", tool);
   append_header_line(buf_, "version", KIN_VERSION);
 }
 
 void TableWriter::meta(std::string_view key, std::string_view value) {
   if (!types_.empty()) throw Error("table metadata '" + std::string(key) + "' after the columns");
+  if (!keys_.emplace(key).second) throw Error("table metadata '" + printable(key) + "' given twice");
   append_header_line(buf_, key, value);
 }
 

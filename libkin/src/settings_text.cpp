@@ -33,6 +33,10 @@ std::vector<std::string> split_list(const std::string& text) {
 std::vector<std::string> column_list(const std::string& text) {
   auto names = split_list(text);
   if (names.empty()) throw UsageError("names no column");
+  // "a,,b" or "a," is a name left out (an unset shell variable), not a shorter list.
+  if (text.front() == ',' || text.back() == ',' || text.find(",,") != std::string::npos) {
+    throw UsageError("'" + text + "' has an empty name");
+  }
   for (std::size_t k = 0; k < names.size(); ++k) {
     for (std::size_t j = 0; j < k; ++j) {
       if (names[j] == names[k]) throw UsageError("names '" + names[k] + "' twice");

@@ -11,7 +11,8 @@ namespace kin {
 
 // "a,b,,c": the items, empty ones left out.
 std::vector<std::string> split_list(const std::string& text);
-// The items, at least one, none twice: "names no column", "names 'x' twice".
+// The items, at least one, none empty, none twice: "names no column", "'x,' has an empty
+// name", "names 'x' twice".
 std::vector<std::string> column_list(const std::string& text);
 // Positive finite numbers; an item FIRST:LAST:STEP expands to FIRST, FIRST + STEP, ... up to
 // LAST (inclusive, to round-off), at most 10^5 values an item.

@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -45,6 +46,7 @@ class TableWriter {
   TableWriter(const TableWriter&) = delete;
   TableWriter& operator=(const TableWriter&) = delete;
 
+  // A header line; a key given twice (or "tool", "version", "types") throws.
   void meta(std::string_view key, std::string_view value);
   void meta(std::string_view key, double value);
   void meta(std::string_view key, std::int64_t value);
@@ -69,6 +71,7 @@ class TableWriter {
   ColumnType next_type();
   TextFile out_;
   std::string buf_;
+  std::unordered_set<std::string> keys_;  // a key given twice is refused on reading: never written
   std::vector<ColumnType> types_;
   std::size_t next_ = 0;
 };
