@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     if (report == "-" && output.path == "-" && !report_only) {
       throw CLI::ValidationError("--report", "'-' needs the frames sent elsewhere with -o FILE, or --report-only");
     }
+    if (report_only) output.path.clear();  // no frames: stdout is the report's to take
     // The report's file is made before any frame is read: a report that cannot be written
     // fails the run before the frames are written.
     std::optional<kin::tools::TableWriter> table;

@@ -219,12 +219,17 @@ void check_outputs(const std::vector<Output>& outputs, const std::vector<std::st
     }
     for (std::size_t j = 0; j < k; ++j) {
       const Output& p = outputs[j];
+      if (p.path.empty()) continue;
+      // Two outputs on one of the tool's descriptors ("-", /dev/stdout, /dev/fd/1) follow each
+      // other on it, whatever it is (a file, a pipe, a terminal): no reader tells them apart.
+      if (const int fd = own_descriptor(p.path); fd >= 0 && fd == own_descriptor(o.path)) {
+        throw UsageError(p.option + " " + p.path + " and " + o.option + " " + o.path + " are both " +
+                         (fd == 1 ? std::string("stdout") : "descriptor " + std::to_string(fd)) +
+                         ": two outputs would be mixed on it (name a file for one)");
+      }
       // Only files that are replaced whole destroy each other: two outputs to /dev/null, or to
       // one pipe, are written through.
-      // Two "-" are the tool's to sort out (kin-zones --report - --report-only writes one).
-      if (p.path.empty() || (p.path == "-" && o.path == "-") || !regular_or_new(p.path) || !regular_or_new(o.path)) {
-        continue;
-      }
+      if (!regular_or_new(p.path) || !regular_or_new(o.path)) continue;
       if (identity(p.path) == identity(o.path)) {
         throw UsageError(p.option + " and " + o.option + " are the same file (" + shown(o) +
                          "): one output would destroy the other");

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Messages (issue 34, item 15): kin-table --join names the table at fault; a table's byte
-# order mark is passed over; a key named twice or empty in -k, or twice in a table's header, is
-# refused; an end record of another length than 8 is damage, not a count of 0 frames.
+# Output rules and messages (issue 34, items 13 and 15): two outputs on one stdout are
+# refused; kin-table's and the kin stream's messages say what is wrong, and a table's byte order
+# mark is passed over.
 TOOLS=$(cd "$1" && pwd)  # lib.sh works in a folder of its own
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/lib.sh"
@@ -17,6 +17,27 @@ unchanged() {
 no_temporaries() {
   [ -z "$(find . -name '.*.tmp*')" ] && pass || fail "temporaries left: $(find . -name '.*.tmp*')"
 }
+
+# 13. Two outputs on one stdout are refused before anything is written, naming both options,
+# whether stdout is a file or a pipe.
+piped() { bash -o pipefail -c '"$@" | cat' piped "$@"; }  # CMD with its stdout a pipe
+expect_status 2 "$TOOLS/kin-stats" s.xyz --pdf '- -c vy' --pdf '- -c vx'
+expect_stderr "kin-stats: error: --pdf - and --pdf - are both stdout: two outputs would be mixed on it (name a file for one)"
+expect_no_stdout
+expect_status 2 piped "$TOOLS/kin-stats" s.xyz --pdf '- -c vy' --pdf '- -c vx'
+expect_stderr "kin-stats: error: --pdf - and --pdf - are both stdout: two outputs would be mixed on it (name a file for one)"
+expect_no_stdout
+expect_status 2 piped "$TOOLS/kin-stats" s.xyz --pdf '- -c vy' --pdf '/dev/stdout -c vx'
+expect_stderr "kin-stats: error: --pdf - and --pdf /dev/stdout are both stdout: two outputs would be mixed on it (name a file for one)"
+expect_no_stdout
+expect_status 2 "$TOOLS/kin-stats" s.xyz --pdf '- -c vy' --pdf '/proc/self/fd/1 -c vx'
+expect_stderr "kin-stats: error: --pdf - and --pdf /proc/self/fd/1 are both stdout: two outputs would be mixed on it (name a file for one)"
+expect_status 2 piped "$TOOLS/kin-zones" s.xyz -c vx --report /dev/fd/1
+expect_stderr "kin-zones: error: -o - and --report /dev/fd/1 are both stdout: two outputs would be mixed on it (name a file for one)"
+expect_no_stdout
+# The report alone on stdout is one output.
+expect_status 0 "$TOOLS/kin-zones" -q s.xyz -c vx --report - --report-only
+grep -q '^# tool=kin-zones' "$work/out" && pass || fail "kin-zones --report - --report-only wrote no report"
 
 # 15. Messages: kin-table --join names the table at fault; a byte order mark is passed over; a
 # key named twice or empty in -k, or twice in a table's header, is refused; an end record of

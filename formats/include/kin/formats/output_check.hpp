@@ -20,7 +20,8 @@ struct Output {
 
 // Throws kin::UsageError, before anything is written, when an output is one of the files the
 // inputs read (same device and inode, as cp and mv check; stdout too, as cat checks), when two
-// outputs are the same file, and, unless `force`, when an output that exists looks like a file
+// outputs are the same file or the same descriptor of the tool ("-" and /dev/stdout: both
+// stdout, whatever it is), and, unless `force`, when an output that exists looks like a file
 // of the inputs' numbered series (the same name with another number, or a box file of one):
 // "dump.300.txt looks like the next file of the inputs' series: did you forget the output?".
 // A VTK output's box files and a .pvd's pieces count as the output.
