@@ -101,9 +101,13 @@ void GzipSink::finish() {
 
 TextOutput::TextOutput(const std::string& path) : file_(std::make_unique<AtomicFile>(path)) {
   const std::string name = path == "-" ? "stdout" : path;
-  sink_ = std::make_unique<FdSink>(*file_, name);
+  auto fd_sink = std::make_unique<FdSink>(*file_, name);
+  descriptor_ = fd_sink->descriptor();
+  sink_ = std::move(fd_sink);
   if (ends_with(path, ".gz")) sink_ = std::make_unique<GzipSink>(std::move(sink_), name);
 }
+
+bool TextOutput::terminal() const { return ::isatty(descriptor_) == 1; }
 
 void TextOutput::close() {
   sink_->finish();

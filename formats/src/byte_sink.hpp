@@ -29,6 +29,7 @@ class FdSink : public ByteSink {
   FdSink& operator=(const FdSink&) = delete;
   void write(std::string_view bytes) override;
   void finish() override;
+  int descriptor() const { return fd_; }
 
  private:
   void flush();
@@ -62,10 +63,14 @@ class TextOutput {
   explicit TextOutput(const std::string& path);
   void write(std::string_view bytes) { sink_->write(bytes); }
   void close();
+  // Whether what is written reaches a terminal: asked of the descriptor written to, whatever
+  // names it ("-", /dev/stdout, /dev/fd/1, /proc/self/fd/1, /dev/tty).
+  bool terminal() const;
 
  private:
   std::unique_ptr<AtomicFile> file_;
   std::unique_ptr<ByteSink> sink_;
+  int descriptor_ = -1;  // the one the FdSink writes
 };
 
 bool ends_with(std::string_view s, std::string_view suffix);

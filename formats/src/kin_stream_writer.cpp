@@ -1,6 +1,5 @@
 // Writes kin's binary frame stream: the stream header on the first frame, a record a frame
 // (laid out apart, so that filters lay out several at once), the end record on close.
-#include <unistd.h>
 #include <zlib.h>
 
 #include <bit>
@@ -94,7 +93,15 @@ void encode_frame(const Frame& f, std::string& out) {
 
 class KinStreamWriter : public Writer {
  public:
-  explicit KinStreamWriter(const std::string& path) : out_(refuse_terminal(path)) {}
+  explicit KinStreamWriter(const std::string& path) : out_(path) {
+    // Asked of the descriptor opened, not of the name: /dev/stdout, /dev/fd/1, /proc/self/fd/1
+    // and /dev/tty reach a terminal as "-" does.
+    if (out_.terminal()) {
+      throw Error((path == "-" ? std::string("stdout") : path) +
+                  " is a terminal: kin frames are binary; pipe them into a kin tool (kin-pdf, kin-convert ...) or "
+                  "give -o FILE.kinf (--to extxyz for text)");
+    }
+  }
 
   void write(const Frame& f) override {
     scratch_.clear();
@@ -121,14 +128,6 @@ class KinStreamWriter : public Writer {
   }
 
  private:
-  static const std::string& refuse_terminal(const std::string& path) {
-    if (path == "-" && ::isatty(STDOUT_FILENO)) {
-      throw Error(
-          "stdout is a terminal: kin frames are binary; pipe them into a kin tool (kin-pdf, kin-convert ...) or give "
-          "-o FILE.kinf (--to extxyz for text)");
-    }
-    return path;
-  }
   void start() {
     if (started_) return;
     std::string head(kin_stream::kMagic);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Output rules and messages (issue 34, items 13 and 15): two outputs on one stdout are
-# refused; kin-table's and the kin stream's messages say what is wrong, and a table's byte order
-# mark is passed over.
+# Output rules and messages (issue 34, items 12, 13 and 15): binary frames never reach a
+# terminal, by whatever name; two outputs on one stdout are refused; kin-table's and the kin
+# stream's messages say what is wrong, and a table's byte order mark is passed over.
 TOOLS=$(cd "$1" && pwd)  # lib.sh works in a folder of its own
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/lib.sh"
@@ -17,6 +17,19 @@ unchanged() {
 no_temporaries() {
   [ -z "$(find . -name '.*.tmp*')" ] && pass || fail "temporaries left: $(find . -name '.*.tmp*')"
 }
+
+# 12. Binary frames reach no terminal, whatever name it has: the descriptor written is asked.
+for name in - /dev/stdout /dev/fd/1 /proc/self/fd/1 /dev/tty; do
+  shown=$name
+  [ "$name" = - ] && shown=stdout
+  expect_status 1 /usr/bin/python3 "$here/on_terminal.py" "$TOOLS/kin-convert" s.xyz "$name" --to kin
+  expect_stderr "kin-convert: error: $shown is a terminal: kin frames are binary; pipe them into a kin tool (kin-pdf, kin-convert ...) or give -o FILE.kinf (--to extxyz for text)"
+  grep -qa KINF "$work/out" && fail "$name: kin frames reached the terminal" || pass
+  expect_no_stdout
+done
+# Through a pipe, the same names give the frames.
+"$TOOLS/kin-convert" s.xyz /dev/stdout --to kin | "$TOOLS/kin-convert" - --to extxyz > through.xyz
+cmp -s through.xyz s.xyz && pass || fail "kin frames through /dev/stdout and a pipe differ"
 
 # 13. Two outputs on one stdout are refused before anything is written, naming both options,
 # whether stdout is a file or a pipe.
