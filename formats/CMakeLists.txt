@@ -20,6 +20,7 @@ kin_library(formats EXPORT_NAME formats OUTPUT_NAME kin_formats SOURCES
   src/mercury_reader.cpp
   src/open.cpp
   src/output_check.cpp
+  src/output_stage.cpp
   src/row_parser.cpp
   src/frame_source.cpp
   src/series.cpp

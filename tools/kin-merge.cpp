@@ -11,6 +11,7 @@
 #include "common/statistics.hpp"
 #include "kin/error.hpp"
 #include "kin/formats/output_check.hpp"
+#include "kin/formats/output_stage.hpp"
 #include "kin/formats/table.hpp"
 #include "kin/statistic.hpp"
 
@@ -95,13 +96,18 @@ void merge_folders(const std::vector<std::string>& folders, const std::string& i
     }
   }
   std::filesystem::create_directories(into);
-  for (const auto& name : names) {
+  const auto parts_of = [&](const std::string& name) {
     std::vector<std::string> paths;
     for (const auto& folder : folders) paths.push_back((std::filesystem::path(folder) / name).string());
-    const std::string output = (std::filesystem::path(into) / name).string();
-    kin::formats::check_outputs({{output, "--into"}}, paths, false);
-    merge_tables(paths, output);
-  }
+    return paths;
+  };
+  const auto output_of = [&](const std::string& name) { return (std::filesystem::path(into) / name).string(); };
+  for (const auto& name : names) kin::formats::check_outputs({{output_of(name), "--into"}}, parts_of(name), false);
+  // Every merged table is put in place only once all are made: a part that fails leaves DIR's
+  // tables of an earlier run as they were, not half of them replaced.
+  kin::formats::OutputStage stage;
+  for (const auto& name : names) merge_tables(parts_of(name), output_of(name));
+  stage.commit();
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "common/statistics.hpp"
 #include "kin/defaults.hpp"
 #include "kin/formats/output_check.hpp"
+#include "kin/formats/output_stage.hpp"
 #include "kin/pairs.hpp"
 
 namespace {
@@ -189,6 +190,9 @@ int main(int argc, char** argv) {
       }
     }
     kin::formats::check_outputs(outputs, input.paths, false);
+    // The tables are put in place together, once all are made: a statistic that has nothing to
+    // histogram leaves the tables of the others, and of an earlier run, as they were.
+    kin::formats::OutputStage stage;
     for (auto& r : requests) {
       const std::int64_t n = r.per_block ? blocks : 1;
       for (std::int64_t k = 1; k <= n; ++k) {
@@ -242,6 +246,7 @@ int main(int argc, char** argv) {
         kin::tools::write_statistic(*r.statistics[k], *r.tables[k], inputs);
       }
     }
+    stage.commit();
     return 0;
   });
 }

@@ -9,6 +9,7 @@
 #include "common/frames.hpp"
 #include "common/statistic_options.hpp"
 #include "common/statistics.hpp"
+#include "kin/formats/output_stage.hpp"
 #include "kin/statistics/zones.hpp"
 
 int main(int argc, char** argv) {
@@ -47,7 +48,9 @@ int main(int argc, char** argv) {
     }
     if (report_only) output.path.clear();  // no frames: stdout is the report's to take
     // The report's file is made before any frame is read: a report that cannot be written
-    // fails the run before the frames are written.
+    // fails the run before the frames are written. The frames' file and the report are put in
+    // place together, once both are made.
+    kin::formats::OutputStage stage;
     std::optional<kin::tools::TableWriter> table;
     if (!report.empty()) table.emplace("kin-zones", report);
     kin::ZonesStatistic statistic(settings);  // counts: the order of frames does not matter
@@ -70,6 +73,7 @@ int main(int argc, char** argv) {
       statistic.set_part(kin::tools::filter_frames(app, input, output, [&](kin::Frame& frame) { zones(frame, true); }));
     }
     if (table) kin::tools::write_statistic(statistic, *table, kin::tools::inputs_text(input.paths));
+    stage.commit();
     return 0;
   });
 }

@@ -12,6 +12,7 @@
 
 #include "kin/error.hpp"
 #include "kin/number_format.hpp"
+#include "output_stage_hold.hpp"
 #include "temporaries.hpp"
 
 namespace kin::formats {
@@ -91,7 +92,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
 }
 
 AtomicFile::~AtomicFile() {
-  if (temp_.empty()) return;
+  if (temp_.empty() || held_) return;  // a held temporary is the stage's
   if (!committed_) ::unlink(temp_.c_str());
   unregister_temporary(temp_);
 }
@@ -123,6 +124,10 @@ void AtomicFile::carry_over_mode() const {
 
 void AtomicFile::commit() {
   if (temp_.empty()) return;
+  if (hold_file(temp_, path_)) {  // an OutputStage puts it in place with the run's other outputs
+    held_ = committed_ = true;
+    return;
+  }
   if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
     throw FileError(path_ + ": cannot rename into place: " + std::strerror(errno));
   }

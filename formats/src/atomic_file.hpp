@@ -10,7 +10,8 @@ namespace kin::formats {
 
 // A regular file (or a new name) is written under a temporary name in the same folder,
 // registered for removal on a signal (remove_temporaries_on_signals), and renamed into place by
-// commit(); destroyed uncommitted, the temporary is removed. The replacement keeps the mode
+// commit() (or, while an OutputStage lives, by the stage's commit, with the run's other
+// outputs); destroyed uncommitted, the temporary is removed. The replacement keeps the mode
 // (and, for root, the owner) of the file it replaces; a file the user may not write is refused,
 // as the shell's `>` would refuse it. A symlink is followed: its target is replaced and the link
 // kept. Anything else that exists (a device, a FIFO, the pipe of a shell's >(...)) is written
@@ -49,6 +50,7 @@ class AtomicFile {
   uid_t uid_ = 0;
   gid_t gid_ = 0;
   bool committed_ = false;
+  bool held_ = false;  // handed to the living OutputStage by commit()
 };
 
 // The descriptor a path names as one of the process's own ("-" and /dev/stdout: 1, /dev/stderr:

@@ -63,6 +63,7 @@ class TextOutput {
   explicit TextOutput(const std::string& path);
   void write(std::string_view bytes) { sink_->write(bytes); }
   void close();
+  bool direct() const { return file_->direct(); }
   // Whether what is written reaches a terminal: asked of the descriptor written to, whatever
   // names it ("-", /dev/stdout, /dev/fd/1, /proc/self/fd/1, /dev/tty).
   bool terminal() const;

@@ -5,6 +5,7 @@
 #include "kin/error.hpp"
 #include "kin/formats/table.hpp"
 #include "kin/number_format.hpp"
+#include "output_stage_hold.hpp"
 #include "table_header.hpp"
 
 namespace kin::formats {
@@ -249,6 +250,8 @@ void TableWriter::blank_line() {
 }
 
 void TableWriter::close() {
+  // While an OutputStage lives, a table for stdout or a pipe waits for the run's other outputs.
+  if (out_.direct() && hold_text(out_, buf_)) return;
   out_.write(buf_);
   buf_.clear();
   out_.close();

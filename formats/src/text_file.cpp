@@ -18,6 +18,10 @@ struct TextFile::Impl {
 TextFile::TextFile(const std::string& path) : impl_(std::make_unique<Impl>(path)) {}
 
 TextFile::~TextFile() = default;
+TextFile::TextFile(TextFile&&) noexcept = default;
+TextFile& TextFile::operator=(TextFile&&) noexcept = default;
+
+bool TextFile::direct() const { return impl_->out.direct(); }
 
 void TextFile::write(std::string_view bytes) { impl_->out.write(bytes); }
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Output rules and messages (issue 34, items 12, 13 and 15): binary frames never reach a
-# terminal, by whatever name; two outputs on one stdout are refused; kin-table's and the kin
-# stream's messages say what is wrong, and a table's byte order mark is passed over.
+# Data loss, output rules and messages (issue 34, items 11-13 and 15): a run's several outputs
+# are put in place only once all are made; binary frames never reach a terminal, by whatever
+# name; two outputs on one stdout are refused; kin-table's and the kin stream's messages say
+# what is wrong, and a table's byte order mark is passed over.
 TOOLS=$(cd "$1" && pwd)  # lib.sh works in a folder of its own
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/lib.sh"
@@ -17,6 +18,38 @@ unchanged() {
 no_temporaries() {
   [ -z "$(find . -name '.*.tmp*')" ] && pass || fail "temporaries left: $(find . -name '.*.tmp*')"
 }
+
+# 11. A run's outputs are put in place only when all are made: kin-merge --into that fails on
+# a later table, kin-stats whose second statistic has nothing to histogram.
+pdf() { "$TOOLS/kin-pdf" -q s.xyz -c "$1" --range -1:1 --frames "$2"; }
+mkdir A B C
+pdf vx 0 > A/a_vx.tsv && pdf vy 0 > A/b_vy.tsv
+pdf vx 1 > B/a_vx.tsv && pdf vy 1 > B/b_vy.tsv
+pdf vx 2 > C/a_vx.tsv && "$TOOLS/kin-pdf" -q s.xyz -c vy --range -1:1 --bins 7 --frames 2 > C/b_vy.tsv
+"$TOOLS/kin-merge" -q --into DIR A B
+save DIR/a_vx.tsv DIR/b_vy.tsv
+expect_status 1 "$TOOLS/kin-merge" --into DIR A C  # C's b_vy.tsv has other bins
+expect_stderr_has "C/b_vy.tsv"
+unchanged DIR/a_vx.tsv DIR/b_vy.tsv
+no_temporaries
+# kin-stats: a column all NaN has nothing to histogram, after the tables before it are made.
+awk '/Properties=/ { sub(/omegaz:R:1/, "omegaz:R:1:bad:R:1") } NF >= 10 && !/Properties=/ { $0 = $0 " nan" } { print }' \
+  s.xyz > nan.xyz
+"$TOOLS/kin-stats" -q nan.xyz --blocks 3 --pdf 'first.tsv -c vy' --pdf 'blk{block}.tsv -c vy' --pdf 'last.tsv -c vx'
+save first.tsv blk1.tsv blk2.tsv blk3.tsv last.tsv
+expect_status 1 "$TOOLS/kin-stats" nan.xyz --blocks 3 --pdf 'first.tsv -c vx' --pdf 'blk{block}.tsv -c vx' \
+  --pdf 'last.tsv -c bad'
+expect_stderr_has "column 'bad' has nothing to histogram"
+unchanged first.tsv blk1.tsv blk2.tsv blk3.tsv last.tsv
+no_temporaries
+# ... and stdout gets no table of a failed run.
+expect_status 1 "$TOOLS/kin-stats" nan.xyz --pdf '- -c vx' --pdf 'last.tsv -c bad'
+expect_no_stdout
+unchanged last.tsv
+# The run that succeeds puts every one in place, stdout's too.
+expect_status 0 "$TOOLS/kin-stats" -q nan.xyz --pdf '- -c vx' --pdf 'last.tsv -c vy'
+grep -q '^# vx.count=' "$work/out" && pass || fail "stdout's table was not written: $(head -c 200 "$work/out")"
+grep -q '^# vy.count=' last.tsv && pass || fail "last.tsv is not the table of vy"
 
 # 12. Binary frames reach no terminal, whatever name it has: the descriptor written is asked.
 for name in - /dev/stdout /dev/fd/1 /proc/self/fd/1 /dev/tty; do

@@ -123,11 +123,13 @@ class TextFile {
  public:
   explicit TextFile(const std::string& path);
   ~TextFile();
-  TextFile(const TextFile&) = delete;
-  TextFile& operator=(const TextFile&) = delete;
+  TextFile(TextFile&&) noexcept;
+  TextFile& operator=(TextFile&&) noexcept;
   void write(std::string_view bytes);
   // Flushes and commits; throws kin::Error on any I/O error.
   void close();
+  // Whether it is written straight through (stdout, a pipe, a device), not a file replaced whole.
+  bool direct() const;
 
  private:
   struct Impl;

@@ -63,8 +63,9 @@ class TableWriter {
   // statistic's table() after "# tool=" and "# inputs=").
   void write(const Table& table);
   void blank_line();  // between rows (gnuplot's blocks); readers pass over it
-  // Writes what is held and commits the file. A table destroyed without close() leaves no
-  // file, and nothing on stdout that was still held.
+  // Writes what is held and commits the file (while an OutputStage lives, the stage puts it
+  // in place, or writes what is held for stdout, with the run's other outputs). A table
+  // destroyed without close() leaves no file, and nothing on stdout that was still held.
   void close();
 
  private:

@@ -1,0 +1,18 @@
+#pragma once
+// What the writers hand the living OutputStage (kin/formats/output_stage.hpp) instead of
+// putting a file in place.
+#include <string>
+
+#include "kin/formats/format.hpp"
+
+namespace kin::formats {
+
+// The temporary `temp`, written whole and closed, to be renamed to `path` by the stage; false
+// when no stage lives (the caller renames it now). The stage removes it if the run fails; it
+// stays registered for removal on a signal until then.
+bool hold_file(const std::string& temp, const std::string& path);
+// A table's last bytes for an output written through (stdout, a pipe), to be written and the
+// output closed by the stage; false when no stage lives.
+bool hold_text(TextFile& out, std::string& bytes);
+
+}  // namespace kin::formats
