@@ -64,6 +64,7 @@ kin_unit_test(formats_tests
   formats/mercury_test.cpp
   formats/table_test.cpp
   formats/vtk_box_files_test.cpp
+  formats/output_stage_test.cpp
   formats/wide_files_test.cpp)
 
 # End-to-end tests of the tools: shell scripts given the build's tool folder, and pipelines

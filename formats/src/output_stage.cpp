@@ -22,6 +22,7 @@ struct OutputStage::Held {
   };
   std::vector<File> files;
   std::vector<std::pair<TextFile, std::string>> texts;
+  std::vector<std::string> removals;
 };
 
 namespace {
@@ -53,6 +54,8 @@ void OutputStage::commit() {
     unregister_temporary(files[k].temp);
   }
   files.clear();
+  for (const auto& path : held_->removals) ::unlink(path.c_str());
+  held_->removals.clear();
   for (auto& [out, bytes] : held_->texts) {
     out.write(bytes);
     out.close();
@@ -63,6 +66,12 @@ void OutputStage::commit() {
 bool hold_file(const std::string& temp, const std::string& path) {
   if (g_stage == nullptr) return false;
   g_stage->files.push_back({temp, path});
+  return true;
+}
+
+bool hold_removal(const std::string& path) {
+  if (g_stage == nullptr) return false;
+  g_stage->removals.push_back(path);
   return true;
 }
 

@@ -18,6 +18,7 @@
 #include "kin/error.hpp"
 #include "kin/formats/vtk_image.hpp"
 #include "kin/number_format.hpp"
+#include "output_stage_hold.hpp"
 #include "vector_names.hpp"
 #include "vtk_data.hpp"
 
@@ -252,7 +253,9 @@ class VtkWriter : public Writer {
     }
     for (auto& file : pending_) file->commit();  // the collection last: it names the others
     std::error_code ec;
-    for (const auto& path : stale_) fs::remove(path, ec);
+    for (const auto& path : stale_) {
+      if (!hold_removal(path)) fs::remove(path, ec);  // with the run's other outputs, if staged
+    }
     pending_.clear();
   }
 

@@ -5,11 +5,9 @@
 #include <zlib.h>
 
 #include <cmath>
-#include <filesystem>
 #include <limits>
 
 #include "kin/error.hpp"
-#include "kin/formats/output_stage.hpp"
 #include "support/temp_dir.hpp"
 
 namespace kin {
@@ -140,37 +138,6 @@ TEST(Table, ALammpsFixAveTimeFileReadsWithTheNamesOfItsCommentLine) {
   const Table k = formats::read_table_from_memory("# a b\n# n=1\nx\ty\n1\t2\n", "k");
   EXPECT_EQ(k.names(), (std::vector<std::string>{"x", "y"}));
   EXPECT_EQ(k.rows(), 1u);
-}
-
-// A run's several outputs (kin/formats/output_stage.hpp): none replaces a file until all are made.
-TEST(Table, TablesClosedUnderAnOutputStageAppearOnlyWhenItCommits) {
-  test::TempDir dir;
-  formats::write_table(sample(), dir.file("a.tsv"));
-  const std::string before = test::read_file(dir.file("a.tsv"));
-  const auto two_tables = [&](formats::OutputStage& stage, bool commit) {
-    for (const char* name : {"a.tsv", "b.tsv"}) {
-      formats::TableWriter t("kin-stage", dir.file(name));
-      t.columns({{"x", ColumnType::Real}});
-      t.cell(1.0).end_row();
-      t.close();
-    }
-    EXPECT_EQ(test::read_file(dir.file("a.tsv")), before);
-    EXPECT_FALSE(std::filesystem::exists(dir.file("b.tsv")));
-    if (commit) stage.commit();
-  };
-  {
-    formats::OutputStage stage;
-    two_tables(stage, false);  // the run failed: its stage goes without commit()
-  }
-  EXPECT_EQ(test::read_file(dir.file("a.tsv")), before);
-  EXPECT_FALSE(std::filesystem::exists(dir.file("b.tsv")));
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 1) << "temporaries left";
-  {
-    formats::OutputStage stage;
-    two_tables(stage, true);
-  }
-  EXPECT_EQ(formats::read_table(dir.file("a.tsv")).meta_text("tool"), "kin-stage");
-  EXPECT_EQ(formats::read_table(dir.file("b.tsv")).meta_text("tool"), "kin-stage");
 }
 
 }  // namespace
