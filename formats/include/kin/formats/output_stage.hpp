@@ -10,10 +10,10 @@ namespace kin::formats {
 // collection's pieces) is written and closed under its temporary name when its writer closes
 // it, and stays there: commit() renames every one into place, in the order they were closed,
 // removes what they replace (a VTK box file of the other kind), then writes the tables held
-// for stdout or a pipe. Destroyed without commit() (the run
-// failed), it removes the temporaries and writes nothing: every earlier file stays as it was,
-// and stdout gets no table. What streams as it is made (frames to a pipe, a table over 1 MB)
-// goes out as it comes. One stage at a time, on the thread that closes the writers.
+// for stdout or a pipe. Destroyed without commit() (the run failed), it removes the
+// temporaries and writes nothing: every earlier file stays as it was, and stdout gets no
+// table. What streams as it is made (frames to a pipe, a table over 1 MB) goes out as it
+// comes. One stage at a time, on the thread that closes the writers.
 class OutputStage {
  public:
   OutputStage();  // throws std::logic_error while another lives
