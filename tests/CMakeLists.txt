@@ -64,7 +64,9 @@ kin_unit_test(formats_tests
   formats/column_selection_test.cpp
   formats/mercury_test.cpp
   formats/table_test.cpp
-  formats/vtk_box_files_test.cpp)
+  formats/vtk_box_files_test.cpp
+  formats/output_stage_test.cpp
+  formats/wide_files_test.cpp)
 
 # End-to-end tests of the tools: shell scripts given the build's tool folder, and pipelines
 # checked against the library.
@@ -132,7 +134,7 @@ endforeach()
 # Hostile input and faults: malformed and contradictory files, absurd options, damaged
 # checkpoints, signals, outputs onto devices and pipes.
 foreach(script outputs_test data_loss_test crashes_test silent_test traps_test checkpoint_test readers_test options_test analyses_test
-               frames_test rates_test merges_test)
+               frames_test rates_test merges_test output_rules_test)
   add_test(NAME hostile.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/${script}.sh ${KIN_TOOLS_DIR})
   set_tests_properties(hostile.${script} PROPERTIES LABELS tools)
 endforeach()

@@ -5,6 +5,7 @@
 #include "kin/error.hpp"
 #include "kin/formats/table.hpp"
 #include "kin/number_format.hpp"
+#include "output_stage_hold.hpp"
 #include "table_header.hpp"
 
 namespace kin::formats {
@@ -162,13 +163,14 @@ void write_table(const Table& table, const std::string& path) {
   out.close();
 }
 
-TableWriter::TableWriter(std::string_view tool, const std::string& path) : out_(path) {
+TableWriter::TableWriter(std::string_view tool, const std::string& path) : out_(path), keys_{"tool", "version"} {
   append_header_line(buf_, "tool", tool);
   append_header_line(buf_, "version", KIN_VERSION);
 }
 
 void TableWriter::meta(std::string_view key, std::string_view value) {
   if (!types_.empty()) throw Error("table metadata '" + std::string(key) + "' after the columns");
+  if (!keys_.emplace(key).second) throw Error("table metadata '" + printable(key) + "' given twice");
   append_header_line(buf_, key, value);
 }
 
@@ -248,6 +250,8 @@ void TableWriter::blank_line() {
 }
 
 void TableWriter::close() {
+  // While an OutputStage lives, a table for stdout or a pipe waits for the run's other outputs.
+  if (out_.direct() && hold_text(out_, buf_)) return;
   out_.write(buf_);
   buf_.clear();
   out_.close();

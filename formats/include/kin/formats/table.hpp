@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -45,6 +46,7 @@ class TableWriter {
   TableWriter(const TableWriter&) = delete;
   TableWriter& operator=(const TableWriter&) = delete;
 
+  // A header line; a key given twice (or "tool", "version", "types") throws.
   void meta(std::string_view key, std::string_view value);
   void meta(std::string_view key, double value);
   void meta(std::string_view key, std::int64_t value);
@@ -61,14 +63,16 @@ class TableWriter {
   // statistic's table() after "# tool=" and "# inputs=").
   void write(const Table& table);
   void blank_line();  // between rows (gnuplot's blocks); readers pass over it
-  // Writes what is held and commits the file. A table destroyed without close() leaves no
-  // file, and nothing on stdout that was still held.
+  // Writes what is held and commits the file (while an OutputStage lives, the stage puts it
+  // in place, or writes what is held for stdout, with the run's other outputs). A table
+  // destroyed without close() leaves no file, and nothing on stdout that was still held.
   void close();
 
  private:
   ColumnType next_type();
   TextFile out_;
   std::string buf_;
+  std::unordered_set<std::string> keys_;  // a key given twice is refused on reading: never written
   std::vector<ColumnType> types_;
   std::size_t next_ = 0;
 };
