@@ -3,6 +3,7 @@
 // exactly and without text, little-endian, each a record with its length and a CRC-32, the
 // stream closed by an end record so that a cut between frames is seen too.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -22,6 +23,20 @@ inline constexpr std::string_view kEndTag("DONE", 4);
 inline constexpr std::size_t kHeaderBytes = 16;  // magic, version, reserved
 inline constexpr std::size_t kRecordHead = 12;   // tag, payload length
 enum ColumnCode : std::uint8_t { kInteger = 0, kReal = 1, kText = 2 };
+
+// Appends a record: `tag`, the payload's length, the payload (what `fill` appends to out), the
+// CRC-32 of the three; without `checksum`, 0 in its place (records that go through no file nor
+// any channel that can damage them: a pipe between kin and its own process, h5md_channel.hpp).
+void append_record(std::string& out, std::string_view tag, const std::function<void(std::string&)>& fill,
+                   bool checksum = true);
+// Appends a frame's record (tag FRAM), laid out in one allocation.
+void append_frame(std::string& out, const Frame& frame, bool checksum = true);
+// The CRC-32 that closes a record whose tag, length and payload are `record`.
+std::uint32_t crc_of(std::string_view record);
+// Decodes a frame record's payload into frame, keeping the columns `reader` keeps; `where`
+// ("NAME: frame K") begins its messages; a dimension other than the reader's (when it has one)
+// is refused.
+void decode_frame(std::string_view payload, Frame& frame, const Reader& reader, const std::string& where);
 }  // namespace kin_stream
 
 std::unique_ptr<Reader> make_kin_stream_reader(std::unique_ptr<ByteSource> in, const std::string& name);

@@ -142,61 +142,9 @@ class KinStreamReader : public Reader {
   }
 
   void decode(Frame& frame) {
-    Payload p(std::string_view(record_).substr(kin_stream::kRecordHead, record_.size() - kin_stream::kRecordHead - 4),
-              where());
-    frame.clear();
-    frame.step = p.value<std::int64_t>();
-    frame.time = p.value<double>();
-    frame.dim = static_cast<int>(p.value<std::uint32_t>());
-    if (frame.dim != 2 && frame.dim != 3) throw Error(where() + ": dimension " + std::to_string(frame.dim));
-    if (dimension() != 0 && dimension() != frame.dim) {
-      throw Error(where() + " is " + std::to_string(frame.dim) + "D, --dim says " + std::to_string(dimension()) + "D");
-    }
-    p.value<std::uint32_t>();  // flags
-    const auto n = p.value<std::uint64_t>();
-    // Each grain takes at least 8 bytes of its frame's positions.
-    if (n > record_.size() / 8)
-      throw Error(where() + ": claims " + std::to_string(n) + " grains in a record too short");
-    Box& b = frame.box;
-    for (double& v : b.lo) v = p.value<double>();
-    for (double& v : b.lengths) v = p.value<double>();
-    b.xy = p.value<double>(), b.xz = p.value<double>(), b.yz = p.value<double>();
-    b.shear_rate = p.value<double>();
-    for (bool& v : b.periodic) v = p.value<std::uint8_t>() != 0;
-    b.sheared = p.value<std::uint8_t>() != 0;
-    p.take(4);
-    for (auto k = p.value<std::uint32_t>(); k > 0; --k) {
-      const std::string key(p.text());
-      frame.meta.set(key, std::string(p.text()));
-    }
-    frame.resize(static_cast<std::size_t>(n));
-    for (auto k = p.value<std::uint32_t>(); k > 0; --k) {
-      const std::string column(p.text());
-      const auto code = p.value<std::uint8_t>();
-      const bool keep = keeps(column);
-      if (code == kin_stream::kInteger || code == kin_stream::kReal) {
-        const char* bytes = p.take(static_cast<std::size_t>(n) * 8);
-        if (!keep) continue;
-        if (code == kin_stream::kInteger) {
-          std::memcpy(frame.add_integer(column).data(), bytes, static_cast<std::size_t>(n) * 8);
-        } else {
-          std::memcpy(frame.add_real(column).data(), bytes, static_cast<std::size_t>(n) * 8);
-        }
-      } else if (code == kin_stream::kText) {
-        std::span<std::string> cells;
-        if (keep) {
-          frame.add(column, ColumnType::Text);
-          cells = frame.text(column);
-        }
-        for (std::uint64_t i = 0; i < n; ++i) {
-          const auto s = p.text();
-          if (keep) cells[i].assign(s);
-        }
-      } else {
-        throw Error(where() + ": column '" + column + "' has type code " + std::to_string(code));
-      }
-    }
-    if (!p.done()) throw Error(where() + ": bytes after its last column (a writer's bug)");
+    kin_stream::decode_frame(
+        std::string_view(record_).substr(kin_stream::kRecordHead, record_.size() - kin_stream::kRecordHead - 4), frame,
+        *this, where());
   }
 
   std::unique_ptr<ByteSource> in_;
@@ -206,6 +154,64 @@ class KinStreamReader : public Reader {
 };
 
 }  // namespace
+
+void kin_stream::decode_frame(std::string_view payload, Frame& frame, const Reader& reader, const std::string& where) {
+  Payload p(payload, where);
+  frame.clear();
+  frame.step = p.value<std::int64_t>();
+  frame.time = p.value<double>();
+  frame.dim = static_cast<int>(p.value<std::uint32_t>());
+  if (frame.dim != 2 && frame.dim != 3) throw Error(where + ": dimension " + std::to_string(frame.dim));
+  if (reader.dimension() != 0 && reader.dimension() != frame.dim) {
+    throw Error(where + " is " + std::to_string(frame.dim) + "D, --dim says " + std::to_string(reader.dimension()) +
+                "D");
+  }
+  p.value<std::uint32_t>();  // flags
+  const auto n = p.value<std::uint64_t>();
+  // Each grain takes at least 8 bytes of its frame's positions.
+  if (n > (payload.size() + kin_stream::kRecordHead + 4) / 8)
+    throw Error(where + ": claims " + std::to_string(n) + " grains in a record too short");
+  Box& b = frame.box;
+  for (double& v : b.lo) v = p.value<double>();
+  for (double& v : b.lengths) v = p.value<double>();
+  b.xy = p.value<double>(), b.xz = p.value<double>(), b.yz = p.value<double>();
+  b.shear_rate = p.value<double>();
+  for (bool& v : b.periodic) v = p.value<std::uint8_t>() != 0;
+  b.sheared = p.value<std::uint8_t>() != 0;
+  p.take(4);
+  for (auto k = p.value<std::uint32_t>(); k > 0; --k) {
+    const std::string key(p.text());
+    frame.meta.set(key, std::string(p.text()));
+  }
+  frame.resize(static_cast<std::size_t>(n));
+  for (auto k = p.value<std::uint32_t>(); k > 0; --k) {
+    const std::string column(p.text());
+    const auto code = p.value<std::uint8_t>();
+    const bool keep = reader.keeps(column);
+    if (code == kin_stream::kInteger || code == kin_stream::kReal) {
+      const char* bytes = p.take(static_cast<std::size_t>(n) * 8);
+      if (!keep) continue;
+      if (code == kin_stream::kInteger) {
+        std::memcpy(frame.add_integer(column).data(), bytes, static_cast<std::size_t>(n) * 8);
+      } else {
+        std::memcpy(frame.add_real(column).data(), bytes, static_cast<std::size_t>(n) * 8);
+      }
+    } else if (code == kin_stream::kText) {
+      std::span<std::string> cells;
+      if (keep) {
+        frame.add(column, ColumnType::Text);
+        cells = frame.text(column);
+      }
+      for (std::uint64_t i = 0; i < n; ++i) {
+        const auto s = p.text();
+        if (keep) cells[i].assign(s);
+      }
+    } else {
+      throw Error(where + ": column '" + column + "' has type code " + std::to_string(code));
+    }
+  }
+  if (!p.done()) throw Error(where + ": bytes after its last column (a writer's bug)");
+}
 
 std::unique_ptr<Reader> make_kin_stream_reader(std::unique_ptr<ByteSource> in, const std::string& name) {
   return std::make_unique<KinStreamReader>(std::move(in), name);

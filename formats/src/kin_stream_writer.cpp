@@ -28,14 +28,12 @@ void put_text(std::string& out, std::string_view s) {
   out.append(s);
 }
 
-// A record: tag, payload length, payload, and the CRC-32 of all three.
-void seal(std::string& out, std::string_view tag, std::size_t start) {
+// A record: tag, payload length, payload, and the CRC-32 of all three (or 0, unchecked).
+void seal(std::string& out, std::string_view tag, std::size_t start, bool checksum = true) {
   const std::uint64_t length = out.size() - start - kin_stream::kRecordHead;
   std::memcpy(&out[start], tag.data(), 4);
   std::memcpy(&out[start + 4], &length, 8);
-  const auto crc =
-      static_cast<std::uint32_t>(crc32_z(0L, reinterpret_cast<const Bytef*>(out.data() + start), out.size() - start));
-  put_value<std::uint32_t>(out, crc);
+  put_value<std::uint32_t>(out, checksum ? kin_stream::crc_of(std::string_view(out).substr(start)) : 0);
 }
 
 // The record's size, so that it is laid out in one allocation (no copies through a doubling
@@ -54,7 +52,7 @@ std::size_t record_bytes(const Frame& f) {
   return bytes;
 }
 
-void encode_frame(const Frame& f, std::string& out) {
+void encode_frame(const Frame& f, std::string& out, bool checksum = true) {
   out.reserve(out.size() + record_bytes(f));
   const std::size_t start = out.size();
   out.append(kin_stream::kRecordHead, '\0');
@@ -89,7 +87,7 @@ void encode_frame(const Frame& f, std::string& out) {
       for (const auto& s : std::get<std::vector<std::string>>(c.data)) put_text(out, s);
     }
   }
-  seal(out, kin_stream::kFrameTag, start);
+  seal(out, kin_stream::kFrameTag, start, checksum);
 }
 
 class KinStreamWriter : public Writer {
@@ -145,6 +143,22 @@ class KinStreamWriter : public Writer {
 };
 
 }  // namespace
+
+std::uint32_t kin_stream::crc_of(std::string_view record) {
+  return static_cast<std::uint32_t>(crc32_z(0L, reinterpret_cast<const Bytef*>(record.data()), record.size()));
+}
+
+void kin_stream::append_record(std::string& out, std::string_view tag, const std::function<void(std::string&)>& fill,
+                               bool checksum) {
+  const std::size_t start = out.size();
+  out.append(kin_stream::kRecordHead, '\0');
+  fill(out);
+  seal(out, tag, start, checksum);
+}
+
+void kin_stream::append_frame(std::string& out, const Frame& frame, bool checksum) {
+  encode_frame(frame, out, checksum);
+}
 
 std::unique_ptr<Writer> make_kin_stream_writer(const std::string& path) {
   return std::make_unique<KinStreamWriter>(path);
