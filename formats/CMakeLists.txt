@@ -8,9 +8,11 @@ kin_library(formats EXPORT_NAME formats OUTPUT_NAME kin_formats SOURCES
   src/extxyz_header.cpp
   src/extxyz_reader.cpp
   src/extxyz_writer.cpp
+  src/h5md_child_reader.cpp
   src/h5md_reader.cpp
   src/h5md_writer.cpp
   src/hdf5_util.cpp
+  src/helper_process.cpp
   src/kin_stream_reader.cpp
   src/kin_stream_writer.cpp
   src/lammps_dump_columns.cpp
@@ -35,5 +37,16 @@ kin_library(formats EXPORT_NAME formats OUTPUT_NAME kin_formats SOURCES
   src/vtk_writer.cpp
   src/zstd_source.cpp
 )
-target_link_libraries(formats PUBLIC kin::kin PRIVATE ZLIB::ZLIB hdf5::hdf5 OpenMP::OpenMP_CXX pugixml::pugixml PkgConfig::ZSTD)
-target_compile_definitions(formats PRIVATE KIN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(formats PUBLIC kin::kin ${CMAKE_DL_LIBS} PRIVATE ZLIB::ZLIB hdf5::hdf5 OpenMP::OpenMP_CXX pugixml::pugixml PkgConfig::ZSTD)
+target_compile_definitions(formats PRIVATE KIN_VERSION="${PROJECT_VERSION}" KIN_INSTALL_BINDIR="${CMAKE_INSTALL_FULL_BINDIR}")
+
+# kin's H5MD reader process (formats/src/h5md_channel.hpp): H5MD is read in it, so that libhdf5's
+# crashes and loops on damaged files are an error about the file. Built beside the tools and
+# installed with them; the Python module keeps a copy beside itself (python/CMakeLists.txt).
+add_executable(kin-h5md-reader helper/kin-h5md-reader.cpp)
+target_include_directories(kin-h5md-reader PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(kin-h5md-reader PRIVATE formats)
+target_compile_definitions(kin-h5md-reader PRIVATE KIN_VERSION="${PROJECT_VERSION}")
+set_target_properties(kin-h5md-reader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)
+kin_set_warnings(kin-h5md-reader)
+install(TARGETS kin-h5md-reader RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -30,7 +30,15 @@ target_link_options(kin_python BEFORE PRIVATE "LINKER:--push-state,--no-as-neede
 
 configure_file(kin/__init__.py ${kin_python_dir}/__init__.py COPYONLY)
 
+# kin's H5MD reader process beside the module, where the module finds it (formats/src/
+# helper_process.cpp): the package is whole wherever it is put.
+add_custom_target(kin_python_h5md_reader ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:kin-h5md-reader> ${kin_python_dir}/
+  DEPENDS kin-h5md-reader)
+add_dependencies(kin_python kin_python_h5md_reader)
+
 set(KIN_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where `make install` puts the package kin, under the prefix")
 install(TARGETS kin_python LIBRARY DESTINATION ${KIN_PYTHON_INSTALL_DIR}/kin COMPONENT python)
 install(FILES kin/__init__.py DESTINATION ${KIN_PYTHON_INSTALL_DIR}/kin COMPONENT python)
+install(TARGETS kin-h5md-reader RUNTIME DESTINATION ${KIN_PYTHON_INSTALL_DIR}/kin COMPONENT python)

@@ -4,12 +4,16 @@ include(GoogleTest)
 add_library(kin_test_support INTERFACE)
 target_include_directories(kin_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The test programs are not beside kin's H5MD reader process (the tools are): told where it is.
+set(KIN_TEST_ENVIRONMENT "KIN_H5MD_READER=${PROJECT_BINARY_DIR}/tools/kin-h5md-reader")
+
 # One test program per module, tests discovered into ctest.
 function(kin_unit_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE kin::kin kin::formats kin_test_support GTest::gtest_main hdf5::hdf5 ZLIB::ZLIB)
   kin_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  add_dependencies(${name} kin-h5md-reader)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT "${KIN_TEST_ENVIRONMENT}")
 endfunction()
 
 kin_unit_test(libkin_tests
@@ -72,7 +76,7 @@ add_executable(tools_pipeline_tests tools/pipeline_test.cpp)
 target_link_libraries(tools_pipeline_tests PRIVATE kin::kin kin::formats kin_test_support GTest::gtest_main)
 target_compile_definitions(tools_pipeline_tests PRIVATE KIN_TOOLS_DIR="${KIN_TOOLS_DIR}")
 add_dependencies(tools_pipeline_tests kin-convert kin-nonaffine kin-gradient kin-pdf)
-gtest_discover_tests(tools_pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tools)
+gtest_discover_tests(tools_pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tools ENVIRONMENT "${KIN_TEST_ENVIRONMENT}")
 foreach(script kin_convert_test kin_info_test kinematics_test kin_shear_test kin_rev_test kin_merge_test kin_meta_test kin_blocks_test kin_stats_test kin_table_test kin_msd_test kin_strain_test kin_stream_test tables_test kin_fields_test
                kin_filters_test)
   add_test(NAME tools.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/${script}.sh ${KIN_TOOLS_DIR})

@@ -10,6 +10,7 @@ function(kin_tool name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE kin_tools_common kin::formats ${ARGN})
   kin_set_warnings(${name})
+  add_dependencies(${name} kin-h5md-reader)  # (which reads H5MD for it)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 

@@ -21,6 +21,12 @@ std::unique_ptr<Reader> make_table_reader(std::unique_ptr<LineReader> in);
 std::unique_ptr<Reader> make_h5md_reader(const std::string& path);
 std::unique_ptr<Reader> make_h5md_reader_from_memory(std::string bytes, const std::string& name);
 std::unique_ptr<Writer> make_h5md_writer(const std::string& path);
+// The frames an H5MD reader's file holds (make_h5md_reader's; for its process, below).
+std::uint64_t h5md_frame_count(const Reader& reader);
+// H5MD read by the reader above in a process of its own, kin-h5md-reader (h5md_channel.hpp):
+// what the backend table reads H5MD with. KIN_H5MD_READER=in-process reads in this process.
+std::unique_ptr<Reader> make_h5md_child_reader(const std::string& path);
+std::unique_ptr<Reader> make_h5md_child_reader_from_memory(std::string bytes, const std::string& name);
 // VTK XML: the bytes of the file sniffed (read whole) and its path (for the files beside it).
 std::unique_ptr<Reader> make_vtk_reader(std::string bytes, const std::string& name);
 std::unique_ptr<Writer> make_vtk_writer(const std::string& path);

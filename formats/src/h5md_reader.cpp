@@ -115,6 +115,8 @@ class H5mdReader : public Reader {
     return true;
   }
 
+  // (Reads nothing and cannot fail: the reader's process is sent its skips on lazily,
+  // h5md_child_reader.cpp.)
   bool skip() override {
     if (frame_ >= frames_) return false;
     ++frame_;
@@ -465,6 +467,7 @@ class H5mdReader : public Reader {
 
  public:
   const std::vector<std::string>& notes() const override { return notes_; }
+  hsize_t frames() const { return frames_; }
 };
 
 Handle open_file(const std::string& path, hid_t fapl, const std::string& name) {
@@ -474,6 +477,8 @@ Handle open_file(const std::string& path, hid_t fapl, const std::string& name) {
 }
 
 }  // namespace
+
+std::uint64_t h5md_frame_count(const Reader& reader) { return dynamic_cast<const H5mdReader&>(reader).frames(); }
 
 std::unique_ptr<Reader> make_h5md_reader(const std::string& path) {
   return std::make_unique<H5mdReader>(open_file(path, H5P_DEFAULT, path), path);

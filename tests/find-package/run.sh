@@ -10,6 +10,8 @@ test -x "$tmp/prefix/bin/kin-convert"
 test -f "$tmp/prefix/include/kin/frame.hpp"
 "$cmake" -S "$src" -B "$tmp/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release > "$tmp/configure.log"
 "$cmake" --build "$tmp/build" -j 2 > "$tmp/build.log"
-out=$("$tmp/build/consumer" "$tmp/frame.h5")
+test -x "$tmp/prefix/bin/kin-h5md-reader"
+# A program of the user's finds kin's H5MD reader process on PATH, as the user finds the tools.
+out=$(PATH="$tmp/prefix/bin:$PATH" "$tmp/build/consumer" "$tmp/frame.h5")
 test "$out" = ok
 echo "find_package(kin): consumer built and ran against $tmp/prefix"

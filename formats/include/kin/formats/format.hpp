@@ -78,6 +78,7 @@ class Reader {
   // them); a reader may keep more (tables keep all). What is passed over is not parsed:
   // a bad number there goes unnoticed, a missing field does not.
   void select_columns(std::vector<std::string> columns) { selection_ = std::move(columns); }
+  const std::vector<std::string>& selected_columns() const { return selection_; }
   // Whether frames keep `column` (when the input has it).
   bool keeps(std::string_view column) const;
 
@@ -134,6 +135,11 @@ class TextFile {
   std::unique_ptr<Impl> impl_;
 };
 
+// How long reading an H5MD file may take to open it or to read one frame before the file is
+// refused (libhdf5 loops forever on some damaged files), in seconds; 0, the default: 10 s plus
+// 1 s per 100 MB of the file, or KIN_H5MD_TIME_LIMIT when set. For the readers opened after.
+void set_h5md_time_limit(double seconds);
+
 // Writes bytes to path whole or not at all (a temporary in the same folder, renamed).
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
@@ -146,7 +152,11 @@ void remove_stale_temporaries(const std::string& path);
 // signal already ignored stays ignored).
 void remove_temporaries_on_signals();
 
-// path "-" reads stdin (not for H5MD, which needs a seekable file).
+// path "-" reads stdin (not for H5MD, which needs a seekable file). H5MD is read in a process of
+// its own, kin's program kin-h5md-reader (found beside the program or the Python module that
+// runs this code, else on PATH, or where KIN_H5MD_READER says; KIN_H5MD_READER=in-process reads
+// in this process): libhdf5 crashes or loops on some damaged files, and then that is a
+// kin::Error naming the file and the frame, as any other damage.
 std::unique_ptr<Reader> open_reader(const std::string& path);
 // Reads from bytes held in memory; `name` is used in messages. H5MD works too.
 std::unique_ptr<Reader> open_reader_from_memory(std::string bytes, std::string name);
