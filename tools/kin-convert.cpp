@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   kin::tools::add_frames_option(app, input.frames);
   kin::tools::add_dimension_option(app, input.dim);
   kin::tools::add_box_options(app, input);
+  kin::tools::add_time_limit_option(app);
   std::string axes;
   app.add_option("--axes", axes,
                  "Permute the axes, exactly: new x,y,z from these old axes, e.g. 'x,z,y' brings a run sheared in xz "

@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
   app.add_option("files", inputs, "Trajectory files ('-' for stdin)")->required();
   int dim = 0;
   kin::tools::add_dimension_option(app, dim);
+  kin::tools::add_time_limit_option(app);
   kin::tools::Verbosity verbosity;
   kin::tools::add_verbosity(app, verbosity);
   kin::tools::declare_stdout(app);

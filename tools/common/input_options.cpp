@@ -1,5 +1,7 @@
 #include "common/input_options.hpp"
 
+#include <cmath>
+
 #include "common/outputs.hpp"
 #include "kin/number_format.hpp"
 
@@ -31,6 +33,22 @@ void add_frame_input(CLI::App& app, FrameInput& input) {
       ->type_name("stride|block");
   add_dimension_option(app, input.dim);
   add_box_options(app, input);
+  add_time_limit_option(app);
+}
+
+void add_time_limit_option(CLI::App& app) {
+  app.add_option_function<double>(
+         "--h5md-time-limit",
+         [](double seconds) {
+           if (!(seconds > 0.0) || !std::isfinite(seconds)) {
+             throw CLI::ValidationError("--h5md-time-limit", "must be a positive number of seconds");
+           }
+           formats::set_h5md_time_limit(seconds);
+         },
+         "Seconds that reading an H5MD file may take to open it, and to read each frame, before the file is "
+         "refused: H5MD is read in a process of its own, since libhdf5 crashes and loops forever on some damaged "
+         "files (default 10 plus 1 per 100 MB of the file; or KIN_H5MD_TIME_LIMIT)")
+      ->type_name("SECONDS");
 }
 
 void add_box_options(CLI::App& app, FrameInput& input) {

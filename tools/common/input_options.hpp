@@ -1,6 +1,6 @@
 #pragma once
 // The options by which a tool is told its frames: the inputs (default "-"), --frames, --shard,
-// --dim, --box, --box-from, --periodic; and where frames go (-o).
+// --dim, --box, --box-from, --periodic, --h5md-time-limit; and where frames go (-o).
 #include <string>
 #include <vector>
 
@@ -27,6 +27,9 @@ void add_frame_input(CLI::App& app, FrameInput& input);
 void add_dimension_option(CLI::App& app, int& dim);
 // --box, --box-from, --periodic (add_frame_input declares them; for tools with inputs of their own).
 void add_box_options(CLI::App& app, FrameInput& input);
+// --h5md-time-limit SECONDS: how long kin's H5MD reader process may take to open a file or read a
+// frame (add_frame_input declares it; for tools with inputs of their own).
+void add_time_limit_option(CLI::App& app);
 
 // -o FILE: where a filter's frames go (default stdout, extended XYZ; else the format the
 // extension names).
