@@ -60,6 +60,7 @@ kin_unit_test(formats_tests
   formats/lammps_dump_test.cpp
   formats/extxyz_test.cpp
   formats/h5md_test.cpp
+  formats/h5md_process_test.cpp
   formats/roundtrip_test.cpp
   formats/bad_input_test.cpp
   formats/stream_test.cpp
