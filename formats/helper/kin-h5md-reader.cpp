@@ -5,9 +5,12 @@
 // damaged files: here, that ends this process, and kin says so in one line.
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <new>
@@ -38,12 +41,31 @@ void harden() {
   prctl(PR_SET_DUMPABLE, 0);  // (also no core through a core_pattern pipe)
 }
 
-void write_all(const std::string& bytes) {
-  for (std::size_t done = 0; done < bytes.size();) {
-    const ssize_t k = ::write(kReplies, bytes.data() + done, bytes.size() - done);
+// out, with each piece's bytes before out[piece.at], in one writev (the frame's columns are not
+// copied on their way to the pipe).
+void write_pieces(const std::string& out, const std::vector<ks::Piece>& pieces) {
+  std::vector<iovec> iov;
+  std::size_t at = 0;
+  const auto add = [&](const char* p, std::size_t n) {
+    if (n > 0) iov.push_back({const_cast<char*>(p), n});
+  };
+  for (const auto& piece : pieces) {
+    add(out.data() + at, piece.at - at);
+    add(piece.bytes.data(), piece.bytes.size());
+    at = piece.at;
+  }
+  add(out.data() + at, out.size() - at);
+  for (std::size_t i = 0; i < iov.size();) {
+    const ssize_t k = ::writev(kReplies, &iov[i], static_cast<int>(std::min<std::size_t>(iov.size() - i, IOV_MAX)));
     if (k < 0 && errno == EINTR) continue;
     if (k <= 0) std::_Exit(1);  // kin is gone
-    done += static_cast<std::size_t>(k);
+    for (auto left = static_cast<std::size_t>(k); left > 0;) {
+      const std::size_t used = std::min(left, iov[i].iov_len);
+      iov[i].iov_base = static_cast<char*>(iov[i].iov_base) + used;
+      iov[i].iov_len -= used;
+      left -= used;
+      if (iov[i].iov_len == 0) ++i;
+    }
   }
 }
 
@@ -96,26 +118,29 @@ class Replies {
         },
         false);
   }
-  void frame(const kin::Frame& f) { ks::append_frame(out_, f, false); }
+  void frame(const kin::Frame& f) { ks::append_frame_pieces(out_, f, pieces_); }
   // The notes and warnings the reader added since the last reply.
   void told(const kin::formats::Reader& reader) {
     for (; notes_ < reader.notes().size(); ++notes_) text(ch::kNote, reader.notes()[notes_]);
     for (; warnings_ < reader.warnings().size(); ++warnings_) text(ch::kWarn, reader.warnings()[warnings_]);
   }
   void send() {
-    write_all(out_);
+    write_pieces(out_, pieces_);
     out_.clear();
+    pieces_.clear();
     sent_notes_ = notes_, sent_warnings_ = warnings_;
   }
   // What was laid out since the last send, dropped (a frame half laid out when memory ran out):
   // the notes in it are told again.
   void drop() {
     out_.clear();
+    pieces_.clear();
     notes_ = sent_notes_, warnings_ = sent_warnings_;
   }
 
  private:
   std::string out_;
+  std::vector<ks::Piece> pieces_;
   std::size_t notes_ = 0, warnings_ = 0, sent_notes_ = 0, sent_warnings_ = 0;
 };
 

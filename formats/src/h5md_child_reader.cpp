@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -211,7 +212,9 @@ class H5mdChildReader : public Reader {
       child_->kill();
       child_->finish();
       drop_child();
-      throw Error(where + ": refused: " + doing + " took longer than its time limit, " + format_number(limit_) +
+      char limit[32];
+      std::snprintf(limit, sizeof limit, "%.4g", limit_);
+      throw Error(where + ": refused: " + doing + " took longer than its time limit, " + limit +
                   " s (libhdf5 loops forever on some damaged files; --h5md-time-limit SECONDS or "
                   "KIN_H5MD_TIME_LIMIT raises the limit)");
     }

@@ -101,6 +101,7 @@ HelperProcess::HelperProcess(const std::string& program, const std::vector<std::
   close_fd(out[1]);
   close_fd(err[1]);
   requests_ = sv[0], replies_ = out[0], stderr_ = err[0];
+  parent_ = ::getpid();
   if (rc != 0) {
     pid_ = -1;
     close_fd(requests_), close_fd(replies_), close_fd(stderr_);
@@ -111,7 +112,9 @@ HelperProcess::HelperProcess(const std::string& program, const std::vector<std::
 }
 
 HelperProcess::~HelperProcess() {
-  if (pid_ > 0) {
+  // (In a process forked from the one that started the child, Python's multiprocessing say, the
+  // child is not this process's to end.)
+  if (pid_ > 0 && ::getpid() == parent_) {
     ::kill(pid_, SIGKILL);
     int status;
     while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {

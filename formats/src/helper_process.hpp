@@ -42,7 +42,7 @@ class HelperProcess {
 
  private:
   void drain_stderr();
-  pid_t pid_ = -1;
+  pid_t pid_ = -1, parent_ = -1;
   int requests_ = -1, replies_ = -1, stderr_ = -1;
   std::string said_;  // the child's stderr, its first 4 kB
   bool killed_by_us_ = false;

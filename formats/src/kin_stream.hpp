@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "byte_source.hpp"
 #include "kin/formats/format.hpp"
@@ -31,6 +32,13 @@ void append_record(std::string& out, std::string_view tag, const std::function<v
                    bool checksum = true);
 // Appends a frame's record (tag FRAM), laid out in one allocation.
 void append_frame(std::string& out, const Frame& frame, bool checksum = true);
+// The same record (its checksum 0) but for the numeric columns' values, which stay the frame's:
+// each is a piece that goes before out[at] (for writev, without a copy).
+struct Piece {
+  std::size_t at;
+  std::string_view bytes;
+};
+void append_frame_pieces(std::string& out, const Frame& frame, std::vector<Piece>& pieces);
 // The CRC-32 that closes a record whose tag, length and payload are `record`.
 std::uint32_t crc_of(std::string_view record);
 // Decodes a frame record's payload into frame, keeping the columns `reader` keeps; `where`

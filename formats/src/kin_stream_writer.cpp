@@ -28,33 +28,47 @@ void put_text(std::string& out, std::string_view s) {
   out.append(s);
 }
 
-// A record: tag, payload length, payload, and the CRC-32 of all three (or 0, unchecked).
-void seal(std::string& out, std::string_view tag, std::size_t start, bool checksum = true) {
-  const std::uint64_t length = out.size() - start - kin_stream::kRecordHead;
+// A record: tag, payload length, payload, and the CRC-32 of all three (or 0, unchecked). The
+// payload holds `elsewhere` bytes more than out does (a frame's pieces, below).
+void seal(std::string& out, std::string_view tag, std::size_t start, bool checksum = true,
+          std::uint64_t elsewhere = 0) {
+  const std::uint64_t length = out.size() - start - kin_stream::kRecordHead + elsewhere;
   std::memcpy(&out[start], tag.data(), 4);
   std::memcpy(&out[start + 4], &length, 8);
   put_value<std::uint32_t>(out, checksum ? kin_stream::crc_of(std::string_view(out).substr(start)) : 0);
 }
 
 // The record's size, so that it is laid out in one allocation (no copies through a doubling
-// buffer, each page faulted in once).
-std::size_t record_bytes(const Frame& f) {
+// buffer, each page faulted in once); without the numeric columns' values when they are pieces.
+std::size_t record_bytes(const Frame& f, bool numbers = true) {
   std::size_t bytes = kin_stream::kRecordHead + 256 + 4;  // head, the fixed fields, the checksum
   for (const auto& [key, value] : f.meta.entries()) bytes += 8 + key.size() + value.size();
   for (const Column& c : f.columns()) {
     bytes += 5 + c.name.size();
     if (const auto* text = std::get_if<std::vector<std::string>>(&c.data)) {
       for (const auto& s : *text) bytes += 4 + s.size();
-    } else {
+    } else if (numbers) {
       bytes += 8 * f.size();
     }
   }
   return bytes;
 }
 
-void encode_frame(const Frame& f, std::string& out, bool checksum = true) {
-  out.reserve(out.size() + record_bytes(f));
+// The frame's record appended to out; with `pieces`, the numeric columns' values are not
+// copied but listed where they go (their bytes stay the frame's), the checksum 0.
+void encode_frame(const Frame& f, std::string& out, bool checksum = true,
+                  std::vector<kin_stream::Piece>* pieces = nullptr) {
+  out.reserve(out.size() + record_bytes(f, pieces == nullptr));
   const std::size_t start = out.size();
+  std::uint64_t elsewhere = 0;
+  const auto put_block = [&](const void* data, std::size_t bytes) {
+    if (pieces) {
+      pieces->push_back({out.size(), std::string_view(static_cast<const char*>(data), bytes)});
+      elsewhere += bytes;
+    } else {
+      out.append(static_cast<const char*>(data), bytes);
+    }
+  };
   out.append(kin_stream::kRecordHead, '\0');
   put_value<std::int64_t>(out, f.step);
   put_value<double>(out, f.time);
@@ -78,16 +92,16 @@ void encode_frame(const Frame& f, std::string& out, bool checksum = true) {
     put_text(out, c.name);
     if (const auto* ints = std::get_if<std::vector<std::int64_t>>(&c.data)) {
       put_value<std::uint8_t>(out, kin_stream::kInteger);
-      out.append(reinterpret_cast<const char*>(ints->data()), ints->size() * sizeof(std::int64_t));
+      put_block(ints->data(), ints->size() * sizeof(std::int64_t));
     } else if (const auto* reals = std::get_if<std::vector<double>>(&c.data)) {
       put_value<std::uint8_t>(out, kin_stream::kReal);
-      out.append(reinterpret_cast<const char*>(reals->data()), reals->size() * sizeof(double));
+      put_block(reals->data(), reals->size() * sizeof(double));
     } else {
       put_value<std::uint8_t>(out, kin_stream::kText);
       for (const auto& s : std::get<std::vector<std::string>>(c.data)) put_text(out, s);
     }
   }
-  seal(out, kin_stream::kFrameTag, start, checksum);
+  seal(out, kin_stream::kFrameTag, start, checksum && !pieces, elsewhere);
 }
 
 class KinStreamWriter : public Writer {
@@ -158,6 +172,10 @@ void kin_stream::append_record(std::string& out, std::string_view tag, const std
 
 void kin_stream::append_frame(std::string& out, const Frame& frame, bool checksum) {
   encode_frame(frame, out, checksum);
+}
+
+void kin_stream::append_frame_pieces(std::string& out, const Frame& frame, std::vector<Piece>& pieces) {
+  encode_frame(frame, out, false, &pieces);
 }
 
 std::unique_ptr<Writer> make_kin_stream_writer(const std::string& path) {
