@@ -75,25 +75,32 @@ test-asan: deps
 # libFuzzer targets, one per reader, each run for FUZZ_SECONDS (H5MD seeds are made from the
 # text seeds). Leak checking is left to `make test-asan`: libhdf5 itself leaks a little on
 # corrupt files, and its huge allocations from corrupt headers return null, as in production.
-# libhdf5 1.10 itself hangs and crashes on some corrupt files (seen: an endless loop in
-# H5HG_read under H5Aread, a null memcpy in H5F__accum_read): for the H5MD target the run goes
-# on past them, keeping each as an artifact in $(FUZZ_BUILD), and fuzz/triage_h5md.sh runs each
-# again: a crash whose own frame is kin's fails the target, libhdf5's are listed.
-H5MD_FUZZ_FLAGS = -fork=1 -ignore_timeouts=1 -ignore_ooms=1 -ignore_crashes=1
+# H5MD twice. fuzz_h5md reads as kin does, in kin's H5MD reader process (kin-h5md-reader), where
+# libhdf5 1.10's own crashes and endless loops on corrupt files (seen: a bad free in
+# H5O__link_reset, a null memcpy in H5F__accum_read, an endless loop in H5HG_read) are error
+# lines: any crash fails it. fuzz_h5md_reader fuzzes the reader's code in this process, guided
+# by its coverage; libhdf5 crashes and hangs it there, so it goes on past them, keeping each as
+# an artifact in $(FUZZ_BUILD), and fuzz/triage_h5md.sh runs each again: a crash in kin's code
+# fails, and so does any crash or hang that fuzz_h5md does not read as an error. (It runs first:
+# what its coverage found is fuzz_h5md's corpus too.)
+H5MD_READER_FUZZ_FLAGS = -fork=1 -ignore_timeouts=1 -ignore_ooms=1 -ignore_crashes=1
 
 fuzz: build
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKIN_FUZZ=ON -DBUILD_TESTING=OFF
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_lammps_dump fuzz_extxyz fuzz_h5md fuzz_mercury fuzz_vtk fuzz_checkpoint make_checkpoint_seed
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_lammps_dump fuzz_extxyz fuzz_h5md fuzz_h5md_reader fuzz_mercury fuzz_vtk fuzz_checkpoint make_checkpoint_seed kin-h5md-reader
 	@mkdir -p $(FUZZ_BUILD)/seeds/h5md && for s in fuzz/seeds/lammps_dump/* fuzz/seeds/extxyz/*; do \
 	  $(BUILD)/tools/kin-convert -q --frames 0 $$s $(FUZZ_BUILD)/seeds/h5md/$$(basename $$s).h5 || exit 1; done
 	@mkdir -p $(FUZZ_BUILD)/seeds/checkpoint && $(FUZZ_BUILD)/fuzz/make_checkpoint_seed $(FUZZ_BUILD)/seeds/checkpoint/run.ckpt
-	@for t in lammps_dump extxyz mercury vtk h5md checkpoint; do \
-	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; seeds=fuzz/seeds/$$t; [ -d $$seeds ] || seeds=$(FUZZ_BUILD)/seeds/$$t; \
-	  extra=""; [ $$t = h5md ] && extra="$(H5MD_FUZZ_FLAGS)"; \
+	@export KIN_H5MD_READER=$(abspath $(FUZZ_BUILD))/tools/kin-h5md-reader; \
+	for t in lammps_dump extxyz mercury vtk h5md_reader h5md checkpoint; do \
+	  corpus=$${t%_reader}; mkdir -p $(FUZZ_BUILD)/corpus/$$corpus; seeds=fuzz/seeds/$$corpus; \
+	  [ -d $$seeds ] || seeds=$(FUZZ_BUILD)/seeds/$$corpus; \
+	  extra=""; [ $$t = h5md_reader ] && extra="$(H5MD_READER_FUZZ_FLAGS)"; \
 	  echo "fuzz_$$t: $(FUZZ_SECONDS) s"; \
 	  ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=0 $(FUZZ_BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=4096 -detect_leaks=0 -max_len=262144 -timeout=10 $$extra \
-	    -artifact_prefix=$(FUZZ_BUILD)/fuzz_$$t- $(FUZZ_BUILD)/corpus/$$t $$seeds || [ $$t = h5md ] || exit 1; \
-	  if [ $$t = h5md ]; then bash fuzz/triage_h5md.sh $(FUZZ_BUILD)/fuzz/fuzz_h5md $(FUZZ_BUILD)/fuzz_h5md-crash-* || exit 1; fi; \
+	    -artifact_prefix=$(FUZZ_BUILD)/fuzz_$$t- $(FUZZ_BUILD)/corpus/$$corpus $$seeds || [ $$t = h5md_reader ] || exit 1; \
+	  if [ $$t = h5md_reader ]; then bash fuzz/triage_h5md.sh $(FUZZ_BUILD)/fuzz/fuzz_h5md_reader $(FUZZ_BUILD)/fuzz/fuzz_h5md \
+	    $(FUZZ_BUILD)/fuzz_h5md_reader-crash-* $(FUZZ_BUILD)/fuzz_h5md_reader-timeout-* || exit 1; fi; \
 	done
 
 bench: build
