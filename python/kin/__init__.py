@@ -78,7 +78,10 @@ def read(paths, frames=None, shard=None, shard_by="stride", dim=None, columns=No
     of the same run whose boxes the frames take, by step; periodic: "x,y", "none" (--periodic).
     The reader's notes say how the input was read (the tools say them on stderr). prefetch: the
     next frame is read on a thread of its own while this one is worked on (two frames in memory;
-    False: one).
+    False: one). H5MD is read in kin's reader process (kin-h5md-reader, beside the module), as the
+    tools read it: a file libhdf5 crashes on is a kin.Error naming the file and the frame, and
+    one it loops on is refused past the time limit (10 s plus 1 s per 100 MB of the file; the
+    environment's KIN_H5MD_TIME_LIMIT, in seconds, when set).
     """
     expanded = _expanded(paths)
     first, last, step = 0, None, 1

@@ -9,12 +9,17 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$cmake" --install "$build" --prefix "$tmp/prefix" --component python > "$tmp/install.log"
 cd "$tmp"
-PYTHONPATH="$tmp/prefix/$site" /usr/bin/python3 - "$tmp/prefix" "$inputs/flow2d.xyz" <<'PY'
+env -u KIN_H5MD_READER PATH=/usr/bin:/bin PYTHONPATH="$tmp/prefix/$site" /usr/bin/python3 - "$tmp/prefix" "$inputs/flow2d.xyz" <<'PY'
 import sys
 import kin
 prefix, path = sys.argv[1], sys.argv[2]
 assert kin.__file__.startswith(prefix), kin.__file__
 frame = kin.gradient(next(kin.read(path)))
 assert len(frame["eps_s"]) == 200
+# H5MD is read in kin's reader process, installed beside the module (no tools on PATH here).
+import os
+assert os.access(os.path.join(os.path.dirname(kin.__file__), "kin-h5md-reader"), os.X_OK)
+kin.write("run.h5", kin.read(path))
+assert [f.step for f in kin.read("run.h5")] == [f.step for f in kin.read(path)]
 print("kin imported from", kin.__file__)
 PY

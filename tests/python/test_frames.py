@@ -158,3 +158,30 @@ def test_a_reader_counts_its_frames_while_one_is_read_ahead(flow2d):
     assert reader.count() == 3 and reader.paths == [flow2d]
     rest = list(reader)
     assert [f.step for f in [first] + rest] == [f.step for f in kin.read(flow2d, prefetch=False)]
+
+
+def test_h5md_is_read_in_kins_reader_process_beside_the_module(flow2d, tmp_path, monkeypatch):
+    # The module finds kin-h5md-reader beside itself (build tree and install alike); frames read
+    # ahead on the module's thread while another reader is open.
+    monkeypatch.delenv("KIN_H5MD_READER", raising=False)
+    monkeypatch.setenv("PATH", "/usr/bin:/bin")
+    assert os.access(os.path.join(os.path.dirname(kin._kin.__file__), "kin-h5md-reader"), os.X_OK)
+    path = tmp_path / "a.h5"
+    tool("kin-convert", "-q", flow2d, path)
+    frames, again = list(kin.read(str(path))), kin.read(str(path), frames=slice(1, None))
+    assert [f.step for f in frames] == [f.step for f in kin.read(flow2d)]
+    assert frames[1] == next(again)
+    monkeypatch.setenv("KIN_H5MD_READER", "in-process")
+    assert frames == list(kin.read(str(path)))
+
+
+def test_a_crash_of_the_h5md_reader_process_is_a_kin_error_with_the_tools_message(tmp_path, flow2d, monkeypatch):
+    path = tmp_path / "a.h5"
+    tool("kin-convert", "-q", flow2d, path)
+    crash = tmp_path / "crash.sh"
+    crash.write_text("#!/bin/sh\nkill -SEGV $$\n")
+    crash.chmod(0o755)
+    monkeypatch.setenv("KIN_H5MD_READER", str(crash))
+    with pytest.raises(kin.Error) as e:
+        next(kin.read(str(path)))
+    assert str(e.value) == tool_error("kin-info", path) == f"{path}: libhdf5 crashed opening it (signal 11: SIGSEGV)"
