@@ -60,6 +60,85 @@ void put_value(std::string& out, T v) {
   out.append(bytes, sizeof(T));
 }
 
+// The child lost while its reply was read (it died, or the time limit passed).
+struct Lost {
+  HelperProcess::Read why;
+};
+
+// The child's replies as they come, through a buffer; a column's values go from the pipe
+// straight into the frame's memory (no copy of a frame's record is kept).
+class ReplyStream {
+ public:
+  void start(HelperProcess* child, Deadline deadline) {
+    child_ = child, deadline_ = deadline;
+    if (!child) pos_ = end_ = 0;
+  }
+  // The next n bytes, valid until the next call.
+  const char* take(std::size_t n) {
+    if (end_ - pos_ < n) fill(n);
+    const char* p = buf_.data() + pos_;
+    pos_ += n;
+    return p;
+  }
+  // The next n bytes into `to`, or passed over (null).
+  void copy(char* to, std::size_t n) {
+    const std::size_t have = std::min(n, end_ - pos_);
+    if (to) std::memcpy(to, buf_.data() + pos_, have);
+    pos_ += have;
+    n -= have;
+    if (n > 0 && to) {
+      check(child_->read(to + have, n, deadline_));
+    } else {
+      for (; n > 0; n -= std::min(n, kBuffer)) take(std::min(n, kBuffer));
+    }
+  }
+
+ private:
+  static constexpr std::size_t kBuffer = 1 << 16;
+  static void check(HelperProcess::Read why) {
+    if (why != HelperProcess::Read::Done) throw Lost{why};
+  }
+  // At least n bytes buffered: as many as have come, read past what this record needs (the
+  // next replies' bytes stay for them).
+  void fill(std::size_t n) {
+    std::memmove(buf_.data(), buf_.data() + pos_, end_ - pos_);
+    end_ -= pos_, pos_ = 0;
+    if (buf_.size() < std::max(n, kBuffer)) buf_.resize(std::max(n, kBuffer));
+    std::size_t got = 0;
+    check(child_->read(buf_.data() + end_, buf_.size() - end_, deadline_, n - end_, &got));
+    end_ += got;
+  }
+  HelperProcess* child_ = nullptr;
+  Deadline deadline_;
+  std::string buf_;
+  std::size_t pos_ = 0, end_ = 0;
+};
+
+// A frame record's payload read from the reply stream as the decoder asks for it.
+class StreamedPayload : public kin_stream::PayloadSource {
+ public:
+  StreamedPayload(ReplyStream& in, std::size_t size, const std::string& where) : in_(in), size_(size), where_(where) {}
+  std::size_t size() const override { return size_; }
+  const char* take(std::size_t n) override {
+    advance(n);
+    return in_.take(n);
+  }
+  void copy(char* to, std::size_t n) override {
+    advance(n);
+    in_.copy(to, n);
+  }
+  bool done() const override { return pos_ == size_; }
+
+ private:
+  void advance(std::size_t n) {
+    if (n > size_ - pos_) throw Error(where_ + ": kin's H5MD reader process sent a record cut inside a field (a bug)");
+    pos_ += n;
+  }
+  ReplyStream& in_;
+  std::size_t size_, pos_ = 0;
+  const std::string& where_;
+};
+
 class H5mdChildReader : public Reader {
  public:
   // `path` is the file (its name in messages), or empty with `image_fd` a memory image's.
@@ -88,11 +167,26 @@ class H5mdChildReader : public Reader {
     if (ahead_ > 0 && (selected_columns() != sent_columns_ || dimension() != sent_dim_)) drop_child();
     if (ahead_ == 0) ask_next();
     const std::string where = name() + ": frame " + std::to_string(index_);
-    const auto tag = reply(where, "reading it");
-    --ahead_;
-    tell();
+    std::string_view tag;
+    try {
+      tag = reply_head(deadline_after(limit_));
+      --ahead_;
+      tell();
+      if (tag == ch::kFrame) {
+        StreamedPayload p(replies_, record_length_, where);
+        kin_stream::decode_frame(p, frame, *this, where);
+        replies_.take(4);  // (its CRC, 0)
+      } else {
+        payload_.assign(replies_.take(record_length_), record_length_);
+        replies_.take(4);
+      }
+    } catch (const Lost& lost) {
+      this->lost(lost.why, where, "reading it");
+    } catch (...) {
+      drop_child();  // (a reply not read whole leaves the next out of place)
+      throw;
+    }
     if (tag == ch::kFrame) {
-      kin_stream::decode_frame(payload(), frame, *this, where);
       ++index_;
       // Frames read one after the other: the child reads the next ones while this one is used.
       if (++reads_in_a_row_ >= 2) {
@@ -109,7 +203,7 @@ class H5mdChildReader : public Reader {
     --child_at_;
     if (ahead_ > 0) drop_child();
     if (tag == ch::kDone) return false;
-    if (tag == ch::kFail) fail(payload());
+    if (tag == ch::kFail) fail(payload_);
     throw Error(where + ": kin's H5MD reader process replied '" + printable(tag) + "' (a bug)");
   }
 
@@ -123,9 +217,8 @@ class H5mdChildReader : public Reader {
       // on reading it, did what the reader here never did, and one still reading it after a
       // second may be one libhdf5 loops in, on a frame kin does not read: a fresh one goes on
       // from here.
-      const auto tag = quiet_reply();
       --ahead_;
-      if (tag != ch::kFrame || !told_.empty()) drop_child();
+      if (!quiet_reply() || !told_.empty()) drop_child();
       told_.clear();
     }
     ++index_;
@@ -147,14 +240,22 @@ class H5mdChildReader : public Reader {
     } else {
       args.insert(args.end(), {"--file", path_});
     }
+    replies_.start(nullptr, {});
     child_ = std::make_unique<HelperProcess>(program, args, image_fd_);
     program_ = program;
     child_at_ = 0;
     settings_sent_ = false;
-    const auto tag = reply(name(), "opening it");
+    std::string_view tag;
+    try {
+      tag = reply_head(deadline_after(limit_));
+      payload_.assign(replies_.take(record_length_), record_length_);
+      replies_.take(4);
+    } catch (const Lost& lost) {
+      this->lost(lost.why, name(), "opening it");
+    }
     tell();
-    if (tag == ch::kFail) fail(payload());
-    const auto p = payload();
+    if (tag == ch::kFail) fail(payload_);
+    const std::string_view p = payload_;
     if (tag != ch::kOpen || p.size() != 8) {
       throw Error(name() + ": " + program_ + " is not kin's H5MD reader (it replied '" + printable(tag) + "')");
     }
@@ -165,6 +266,7 @@ class H5mdChildReader : public Reader {
 
   void drop_child() {
     child_.reset();
+    replies_.start(nullptr, {});
     ahead_ = 0;
   }
 
@@ -199,15 +301,29 @@ class H5mdChildReader : public Reader {
     ahead_ = 1, ++child_at_;
   }
 
-  // The records of the child's next reply up to its last (NOTE and WARN kept in told_), that
-  // one's tag returned, its payload in record_. A child that dies first, or does not reply
-  // within the time limit of kin's waiting for it, is an error on `where` ("NAME: frame K"),
-  // which it was `doing` ("reading it"). (A reply sent for ahead may have been waited for
-  // longer: the child was not told it could not wait.)
-  std::string_view reply(const std::string& where, const char* doing) {
-    HelperProcess::Read why = HelperProcess::Read::Done;
-    const auto tag = take(deadline_after(limit_), why);
-    if (why == HelperProcess::Read::Done) return tag;
+  // The head of the child's next reply, past its NOTE and WARN records (kept in told_): its tag
+  // (in tag_), its payload's length (record_length_), the payload left to read. It must come
+  // within the time limit of kin's waiting for it (a reply sent for ahead may have been
+  // waited for longer: the child was not told it could not wait).
+  std::string_view reply_head(Deadline deadline) {
+    replies_.start(child_.get(), deadline);
+    for (;;) {
+      const char* head = replies_.take(kin_stream::kRecordHead);
+      std::memcpy(tag_, head, 4);
+      std::uint64_t length;
+      std::memcpy(&length, head + 4, 8);
+      if (length > (std::uint64_t{1} << 48)) throw Error(name() + ": kin's H5MD reader process sent a damaged reply");
+      record_length_ = static_cast<std::size_t>(length);
+      const std::string_view tag(tag_, 4);
+      if (tag != ch::kNote && tag != ch::kWarn) return tag;
+      told_.emplace_back(tag == ch::kWarn, std::string(replies_.take(record_length_), record_length_));
+      replies_.take(4);
+    }
+  }
+
+  // The child, lost while `doing` something ("reading it") on `where` ("NAME: frame K"): the
+  // error that says how.
+  [[noreturn]] void lost(HelperProcess::Read why, const std::string& where, const char* doing) {
     if (why == HelperProcess::Read::TimedOut) {
       child_->kill();
       child_->finish();
@@ -228,38 +344,16 @@ class H5mdChildReader : public Reader {
     throw Error(where + ": kin's H5MD reader process " + program_ + " stopped " + doing + " (" + end.how + ")");
   }
 
-  // A reply read ahead and not wanted: its tag, or "" when the child is lost or has not
-  // replied within a second.
-  std::string_view quiet_reply() {
-    HelperProcess::Read why = HelperProcess::Read::Done;
-    const auto tag = take(deadline_after(std::min(limit_, 1.0)), why);
-    return why == HelperProcess::Read::Done ? tag : std::string_view();
-  }
-
-  std::string_view take(Deadline deadline, HelperProcess::Read& why) {
-    for (;;) {
-      // (The buffer only grows: resizing it down and up would zero it for every frame.)
-      if (record_.size() < kin_stream::kRecordHead) record_.resize(kin_stream::kRecordHead);
-      why = child_->read(record_.data(), kin_stream::kRecordHead, deadline);
-      if (why != HelperProcess::Read::Done) return {};
-      std::uint64_t length;
-      std::memcpy(&length, record_.data() + 4, 8);
-      if (length > (std::uint64_t{1} << 48)) throw Error(name() + ": kin's H5MD reader process sent a damaged reply");
-      record_length_ = kin_stream::kRecordHead + static_cast<std::size_t>(length) + 4;
-      if (record_.size() < record_length_) record_.resize(record_length_);
-      why = child_->read(record_.data() + kin_stream::kRecordHead, static_cast<std::size_t>(length) + 4, deadline);
-      if (why != HelperProcess::Read::Done) return {};
-      const std::string_view tag(record_.data(), 4);
-      if (tag == ch::kNote || tag == ch::kWarn) {
-        told_.emplace_back(tag == ch::kWarn, std::string(payload()));
-        continue;
-      }
-      return tag;
+  // A reply read ahead and not wanted, passed over: whether it was a frame, read whole within a
+  // second.
+  bool quiet_reply() {
+    try {
+      if (reply_head(deadline_after(std::min(limit_, 1.0))) != ch::kFrame) return false;
+      replies_.copy(nullptr, record_length_ + 4);
+      return true;
+    } catch (const Lost&) {
+      return false;
     }
-  }
-
-  std::string_view payload() const {
-    return std::string_view(record_).substr(kin_stream::kRecordHead, record_length_ - kin_stream::kRecordHead - 4);
   }
 
   // What the reader told while reading, as its notes() and warnings() would hold it.
@@ -302,8 +396,10 @@ class H5mdChildReader : public Reader {
   bool settings_sent_ = false;
   std::vector<std::string> sent_columns_;
   int sent_dim_ = 0;
-  std::string record_;  // the last reply's record: its first record_length_ bytes
-  std::size_t record_length_ = 0;
+  ReplyStream replies_;
+  char tag_[4] = {};
+  std::size_t record_length_ = 0;  // the payload's, of the reply being read
+  std::string payload_;            // the last reply's, but a frame's
   std::vector<std::pair<bool, std::string>> told_;
   std::vector<std::string> notes_, warnings_;
 };

@@ -147,12 +147,14 @@ void HelperProcess::drain_stderr() {
   }
 }
 
-HelperProcess::Read HelperProcess::read(char* buf, std::size_t n, Deadline deadline) {
-  std::size_t got = 0;
-  while (got < n) {
-    const ssize_t k = ::read(replies_, buf + got, n - got);
+HelperProcess::Read HelperProcess::read(char* buf, std::size_t n, Deadline deadline, std::size_t at_least,
+                                        std::size_t* got) {
+  std::size_t have = 0;
+  const std::size_t want = std::min(at_least, n);
+  while (have < want) {
+    const ssize_t k = ::read(replies_, buf + have, n - have);
     if (k > 0) {
-      got += static_cast<std::size_t>(k);
+      have += static_cast<std::size_t>(k);
       continue;
     }
     if (k == 0) return Read::Ended;
@@ -169,6 +171,7 @@ HelperProcess::Read HelperProcess::read(char* buf, std::size_t n, Deadline deadl
       if (ready > 0 && fds[0].revents != 0) break;
     }
   }
+  if (got) *got = have;
   return Read::Done;
 }
 

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,9 +27,10 @@ class HelperProcess {
   // Sends a request; a child that is gone is seen by the read of its reply.
   void send(std::string_view bytes);
   enum class Read { Done, Ended, TimedOut };
-  // Reads exactly n bytes of its replies: Ended when they end first (the child closed its
-  // stdout: it exited or died), TimedOut when the deadline passes first.
-  Read read(char* buf, std::size_t n, Deadline deadline);
+  // Reads n bytes of its replies, or, with `at_least`, as many of them as have come once
+  // at_least have (their count in *got): Ended when they end first (the child closed its stdout:
+  // it exited or died), TimedOut when the deadline passes first.
+  Read read(char* buf, std::size_t n, Deadline deadline, std::size_t at_least = SIZE_MAX, std::size_t* got = nullptr);
   // Kills the child (when it runs) and reaps it: how it ended, "signal 11: SIGSEGV" or "exit
   // status 3" (with what it wrote on stderr first, if anything: "...; it said '...'"), and
   // whether it was killed by SIGKILL that kin did not send (the kernel's OOM killer, as a rule).

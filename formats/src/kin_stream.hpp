@@ -3,6 +3,7 @@
 // exactly and without text, little-endian, each a record with its length and a CRC-32, the
 // stream closed by an end record so that a cut between frames is seen too.
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <string>
@@ -41,9 +42,25 @@ struct Piece {
 void append_frame_pieces(std::string& out, const Frame& frame, std::vector<Piece>& pieces);
 // The CRC-32 that closes a record whose tag, length and payload are `record`.
 std::uint32_t crc_of(std::string_view record);
+// A frame record's payload, read in order: from memory, or from a pipe as it comes.
+class PayloadSource {
+ public:
+  virtual ~PayloadSource() = default;
+  virtual std::size_t size() const = 0;  // the payload's length
+  // The next n bytes, valid until the next call; past the payload's end, an error.
+  virtual const char* take(std::size_t n) = 0;
+  // The next n bytes into `to` (a column's values: a source may read them straight there), or
+  // passed over when `to` is null.
+  virtual void copy(char* to, std::size_t n) {
+    const char* p = take(n);
+    if (to) std::memcpy(to, p, n);
+  }
+  virtual bool done() const = 0;
+};
 // Decodes a frame record's payload into frame, keeping the columns `reader` keeps; `where`
 // ("NAME: frame K") begins its messages; a dimension other than the reader's (when it has one)
 // is refused.
+void decode_frame(PayloadSource& payload, Frame& frame, const Reader& reader, const std::string& where);
 void decode_frame(std::string_view payload, Frame& frame, const Reader& reader, const std::string& where);
 }  // namespace kin_stream
 

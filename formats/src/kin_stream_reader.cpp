@@ -18,32 +18,35 @@ namespace {
 
 // The bytes of one record's payload, read in order; a read past its end is a damaged frame
 // (the checksum matched, so the writer wrote it so: a bug, named all the same).
-class Payload {
+class Payload : public kin_stream::PayloadSource {
  public:
   Payload(std::string_view bytes, std::string where) : bytes_(bytes), where_(std::move(where)) {}
-  template <typename T>
-  T value() {
-    T v;
-    std::memcpy(&v, take(sizeof(T)), sizeof(T));
-    return v;
-  }
-  std::string_view text() {
-    const auto n = value<std::uint32_t>();
-    return {take(n), n};
-  }
-  const char* take(std::size_t n) {
+  std::size_t size() const override { return bytes_.size(); }
+  const char* take(std::size_t n) override {
     if (n > bytes_.size() - pos_) throw Error(where_ + ": its record ends inside a field (a writer's bug)");
     const char* p = bytes_.data() + pos_;
     pos_ += n;
     return p;
   }
-  bool done() const { return pos_ == bytes_.size(); }
+  bool done() const override { return pos_ == bytes_.size(); }
 
  private:
   std::string_view bytes_;
   std::size_t pos_ = 0;
   std::string where_;
 };
+
+template <typename T>
+T value(kin_stream::PayloadSource& p) {
+  T v;
+  std::memcpy(&v, p.take(sizeof(T)), sizeof(T));
+  return v;
+}
+
+std::string_view text(kin_stream::PayloadSource& p) {
+  const auto n = value<std::uint32_t>(p);
+  return {p.take(n), n};
+}
 
 class KinStreamReader : public Reader {
  public:
@@ -155,46 +158,46 @@ class KinStreamReader : public Reader {
 
 }  // namespace
 
-void kin_stream::decode_frame(std::string_view payload, Frame& frame, const Reader& reader, const std::string& where) {
-  Payload p(payload, where);
+void kin_stream::decode_frame(PayloadSource& p, Frame& frame, const Reader& reader, const std::string& where) {
   frame.clear();
-  frame.step = p.value<std::int64_t>();
-  frame.time = p.value<double>();
-  frame.dim = static_cast<int>(p.value<std::uint32_t>());
+  frame.step = value<std::int64_t>(p);
+  frame.time = value<double>(p);
+  frame.dim = static_cast<int>(value<std::uint32_t>(p));
   if (frame.dim != 2 && frame.dim != 3) throw Error(where + ": dimension " + std::to_string(frame.dim));
   if (reader.dimension() != 0 && reader.dimension() != frame.dim) {
     throw Error(where + " is " + std::to_string(frame.dim) + "D, --dim says " + std::to_string(reader.dimension()) +
                 "D");
   }
-  p.value<std::uint32_t>();  // flags
-  const auto n = p.value<std::uint64_t>();
+  value<std::uint32_t>(p);  // flags
+  const auto n = value<std::uint64_t>(p);
   // Each grain takes at least 8 bytes of its frame's positions.
-  if (n > (payload.size() + kin_stream::kRecordHead + 4) / 8)
+  if (n > (p.size() + kin_stream::kRecordHead + 4) / 8)
     throw Error(where + ": claims " + std::to_string(n) + " grains in a record too short");
   Box& b = frame.box;
-  for (double& v : b.lo) v = p.value<double>();
-  for (double& v : b.lengths) v = p.value<double>();
-  b.xy = p.value<double>(), b.xz = p.value<double>(), b.yz = p.value<double>();
-  b.shear_rate = p.value<double>();
-  for (bool& v : b.periodic) v = p.value<std::uint8_t>() != 0;
-  b.sheared = p.value<std::uint8_t>() != 0;
+  for (double& v : b.lo) v = value<double>(p);
+  for (double& v : b.lengths) v = value<double>(p);
+  b.xy = value<double>(p), b.xz = value<double>(p), b.yz = value<double>(p);
+  b.shear_rate = value<double>(p);
+  for (bool& v : b.periodic) v = value<std::uint8_t>(p) != 0;
+  b.sheared = value<std::uint8_t>(p) != 0;
   p.take(4);
-  for (auto k = p.value<std::uint32_t>(); k > 0; --k) {
-    const std::string key(p.text());
-    frame.meta.set(key, std::string(p.text()));
+  for (auto k = value<std::uint32_t>(p); k > 0; --k) {
+    const std::string key(text(p));
+    frame.meta.set(key, std::string(text(p)));
   }
   frame.resize(static_cast<std::size_t>(n));
-  for (auto k = p.value<std::uint32_t>(); k > 0; --k) {
-    const std::string column(p.text());
-    const auto code = p.value<std::uint8_t>();
+  for (auto k = value<std::uint32_t>(p); k > 0; --k) {
+    const std::string column(text(p));
+    const auto code = value<std::uint8_t>(p);
     const bool keep = reader.keeps(column);
     if (code == kin_stream::kInteger || code == kin_stream::kReal) {
-      const char* bytes = p.take(static_cast<std::size_t>(n) * 8);
-      if (!keep) continue;
-      if (code == kin_stream::kInteger) {
-        std::memcpy(frame.add_integer(column).data(), bytes, static_cast<std::size_t>(n) * 8);
+      const auto bytes = static_cast<std::size_t>(n) * 8;
+      if (!keep) {
+        p.copy(nullptr, bytes);
+      } else if (code == kin_stream::kInteger) {
+        p.copy(reinterpret_cast<char*>(frame.add_integer(column).data()), bytes);
       } else {
-        std::memcpy(frame.add_real(column).data(), bytes, static_cast<std::size_t>(n) * 8);
+        p.copy(reinterpret_cast<char*>(frame.add_real(column).data()), bytes);
       }
     } else if (code == kin_stream::kText) {
       std::span<std::string> cells;
@@ -203,7 +206,7 @@ void kin_stream::decode_frame(std::string_view payload, Frame& frame, const Read
         cells = frame.text(column);
       }
       for (std::uint64_t i = 0; i < n; ++i) {
-        const auto s = p.text();
+        const auto s = text(p);
         if (keep) cells[i].assign(s);
       }
     } else {
@@ -211,6 +214,11 @@ void kin_stream::decode_frame(std::string_view payload, Frame& frame, const Read
     }
   }
   if (!p.done()) throw Error(where + ": bytes after its last column (a writer's bug)");
+}
+
+void kin_stream::decode_frame(std::string_view payload, Frame& frame, const Reader& reader, const std::string& where) {
+  Payload p(payload, where);
+  decode_frame(p, frame, reader, where);
 }
 
 std::unique_ptr<Reader> make_kin_stream_reader(std::unique_ptr<ByteSource> in, const std::string& name) {

@@ -87,7 +87,9 @@ done
 printf '#!/bin/sh\nkill -SEGV $$\n' > segv.sh
 printf '#!/bin/sh\nkill -KILL $$\n' > killed.sh
 printf '#!/bin/sh\nulimit -v 150000\nexec "%s" "$@"\n' "$TOOLS/kin-h5md-reader" > small.sh
-printf '#!/bin/sh\nulimit -v 400000\nexec "%s" "$@"\n' "$TOOLS/kin-h5md-reader" > medium.sh
+# 321.5 MB: the 320 MB of the frame below may be had (kin's own check passes), but not with the
+# program's own code and libraries beside them (an allocation fails).
+printf '#!/bin/sh\nulimit -v 314000\nexec "%s" "$@"\n' "$TOOLS/kin-h5md-reader" > medium.sh
 chmod +x segv.sh killed.sh small.sh medium.sh
 expect_status 1 env KIN_H5MD_READER="$work/segv.sh" "$TOOLS/kin-info" s.h5
 expect_stderr "kin-info: error: s.h5: libhdf5 crashed opening it (signal 11: SIGSEGV)"
@@ -107,8 +109,7 @@ with h5py.File("big.h5", "w") as f:
     pos.create_dataset("value", shape=(1, 10**7, 2), dtype="f8", chunks=(1, 1 << 16, 2))
     pos.create_dataset("step", data=np.array([0]))
 EOF
-  # Refused before it is allocated, the reader's own message; or, with memory for the frame but
-  # not for its record to kin, out of memory.
+  # Refused before it is allocated, the reader's own message; or, past kin's check, out of memory.
   expect_status 1 env KIN_H5MD_READER="$work/small.sh" "$TOOLS/kin-pdf" -c x big.h5
   expect_one_line
   expect_stderr_has "kin-pdf: error: big.h5: frame 0 of 10000000 particles needs 320 MB, more than the "
