@@ -11,6 +11,7 @@ shift 2
 failed=0
 for artifact in "$@"; do
   [ -e "$artifact" ] || continue
+  case "$artifact" in *.kin.log) continue ;; esac  # (what an earlier triage kept of kin's reading)
   case "$artifact" in
     *-crash-*)
       top=$(ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=0 "$reader" "$artifact" 2>&1 |
