@@ -10,6 +10,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 data=${KIN_BENCH_DATA:-$build/bench-data}
 results=$build/bench-results
 mkdir -p "$data" "$results"
+# The benchmark programs are not beside kin's H5MD reader process (the tools are).
+export KIN_H5MD_READER=${KIN_H5MD_READER:-$build/tools/kin-h5md-reader}
 dump=$data/traj_${n}x${frames}.dump
 [ -f "$dump" ] || "$build/bench/bench_make_trajectory" "$n" "$frames" "$dump"
 [ -f "${dump%.dump}.xyz" ] || "$build/tools/kin-convert" -q "$dump" "${dump%.dump}.xyz"
@@ -45,6 +47,11 @@ out=$results/read.tsv
     t=$(best_of_3 "$build/tools/kin-convert" -q "$f" --to extxyz -)
     printf "kin-convert --to extxyz\t%s\t%s\t%s\n" "$(basename "$f")" "$t" "$(mb "$t" "$f")"
   done
+  # H5MD read in kin's reader process (kin-h5md-reader, as kin reads it) and in process: reading alone.
+  t=$(best_of_3 "$build/tools/kin-info" "$h5")
+  printf "kin-info, H5MD in its reader process\t%s\t%s\t%s\n" "$(basename "$h5")" "$t" "$(mb "$t" "$h5")"
+  t=$(best_of_3 env KIN_H5MD_READER=in-process "$build/tools/kin-info" "$h5")
+  printf "kin-info, H5MD in process\t%s\t%s\t%s\n" "$(basename "$h5")" "$t" "$(mb "$t" "$h5")"
   if /usr/bin/python3 -c "import MDAnalysis" 2> /dev/null; then
     t=$(best_of_3 env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE /usr/bin/python3 "$here/mdanalysis_read.py" "$dump" "$n")
     printf "MDAnalysis LAMMPSDUMP\t%s\t%s\t%s\n" "$(basename "$dump")" "$t" "$(mb "$t" "$dump")"
@@ -68,6 +75,9 @@ for threads in 1 "$(nproc)"; do
     done >> "$out"
 done
 
+# H5MD in kin's reader process against in process, alternated runs (the shared machine's load).
+bash "$here/h5md_process.sh" "$build" "$h5" 20 > "$results/h5md_process.txt"
+
 # Ratios against the baselines, from this run.
 awk -F'\t' 'NR > 3 { t[$1 "|" $2] = $3 }
   END {
@@ -77,7 +87,9 @@ awk -F'\t' 'NR > 3 { t[$1 "|" $2] = $3 }
       if (p[1] ~ /^kin/ && p[2] == f1 && m > 0) printf "MDAnalysis / (%s on the dump)\t%.1f\n", p[1], m / t[k];
       if (p[1] ~ /^kin/ && p[2] == f2 && a > 0) printf "ASE / (%s on the extxyz)\t%.1f\n", p[1], a / t[k];
     }
-  }' f1="$(basename "$dump")" f2="$(basename "$xyz")" "$out" | sort > "$results/ratios.tsv"
+    c = t["kin-info, H5MD in its reader process|" f3]; i = t["kin-info, H5MD in process|" f3];
+    if (i > 0) printf "H5MD in its reader process / in process (kin-info)\t%.2f\n", c / i;
+  }' f1="$(basename "$dump")" f2="$(basename "$xyz")" f3="$(basename "$h5")" "$out" | sort > "$results/ratios.tsv"
 { echo; printf "ratio\tvalue\n"; cat "$results/ratios.tsv"; } >> "$out"
 column -t -s $'\t' "$out"
 
