@@ -77,6 +77,12 @@ TEST(H5mdProcess, GivesWhatTheReaderGivesInProcessWhateverTheCalls) {
   test::TempDir dir;
   test::write_all(dir.file("a.h5"), formats::Format::H5md, some_frames(3, 9));
   test::write_all(dir.file("b.h5"), formats::Format::H5md, some_frames(2, 5));
+  // The reader process is the one reading (without it, nothing is read).
+  const std::string given = std::getenv("KIN_H5MD_READER") ? std::getenv("KIN_H5MD_READER") : "";
+  setenv("KIN_H5MD_READER", "/nonexistent/kin-h5md-reader", 1);
+  EXPECT_NE(test::error_of([&] { formats::open_reader(dir.file("a.h5")); }).find("KIN_H5MD_READER=/nonexistent"),
+            std::string::npos);
+  setenv("KIN_H5MD_READER", given.c_str(), 1);
   // In a row (read ahead), passed over (sent on lazily), read ahead then passed over, past the end.
   for (const std::string script :
        {"nnnnnnnnnnn", "snsnsnsnsnn", "ssssnnssn", "nnnsnnnssnsnnn", "nnnnnnnnnsnn", "sssssssssssn", "nn", "n"}) {
