@@ -29,8 +29,7 @@ void fix_checksums(std::string& bytes) {
     std::memcpy(&length, bytes.data() + at + 4, 8);
     if (length > bytes.size() - at - ks::kRecordHead || bytes.size() - at - ks::kRecordHead - length < 4) return;
     const std::size_t body = ks::kRecordHead + static_cast<std::size_t>(length);
-    const auto crc =
-        static_cast<std::uint32_t>(crc32_z(0L, reinterpret_cast<const Bytef*>(bytes.data() + at), body));
+    const auto crc = static_cast<std::uint32_t>(crc32_z(0L, reinterpret_cast<const Bytef*>(bytes.data() + at), body));
     std::memcpy(bytes.data() + at + body, &crc, 4);
     at += body + 4;
   }
@@ -63,8 +62,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string bytes(reinterpret_cast<const char*>(data), size);
   fix_checksums(bytes);
   try {
-    auto reader = kin::formats::make_kin_stream_reader(
-        std::make_unique<kin::formats::MemorySource>(std::move(bytes)), "fuzz");
+    auto reader =
+        kin::formats::make_kin_stream_reader(std::make_unique<kin::formats::MemorySource>(std::move(bytes)), "fuzz");
     // Half the inputs read with a column selection, as the statistics tools read.
     if (size > 0 && (data[size - 1] & 1)) reader->select_columns({"vx", "vy", "radius"});
     kin::Frame frame;

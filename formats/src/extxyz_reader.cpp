@@ -255,8 +255,8 @@ class ExtXyzReader : public Reader {
  private:
   std::unique_ptr<LineReader> in_;
   std::int64_t index_ = 0;  // of the next frame in the file
-  int said_dim_ = 0;     // the dimension= of the frame being read, 0 when it has none
-  int decided_dim_ = 0;  // for frames without dimension=: by the first of them
+  int said_dim_ = 0;        // the dimension= of the frame being read, 0 when it has none
+  int decided_dim_ = 0;     // for frames without dimension=: by the first of them
   std::vector<std::string> notes_;
 };
 
