@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     settings.max_lag = run.max_lag, settings.run_frames = run.frames, settings.blocks = time.blocks;
     settings.first_origin_only = origin == "first";
     settings.fit_from = fit_from;
-    settings.shard_k = run.origins.k, settings.shard_n = run.origins.n;
+    settings.shard_k = run.origins.k, settings.shard_n = run.origins.n, settings.shard_blocks = run.origins.blocks;
     settings.dt = time.dt;
     settings.remove_drift = drift == "remove";
     kin::MsdStatistic msd(settings);

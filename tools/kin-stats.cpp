@@ -11,6 +11,7 @@
 #include "common/statistic_options.hpp"
 #include "common/statistics.hpp"
 #include "kin/defaults.hpp"
+#include "kin/partition.hpp"
 #include "kin/formats/output_check.hpp"
 #include "kin/formats/output_stage.hpp"
 #include "kin/pairs.hpp"
@@ -210,12 +211,12 @@ int main(int argc, char** argv) {
       throw kin::Error(kin::tools::inputs_text(input.paths) + ": " + std::to_string(total) + " frames for " +
                        std::to_string(blocks) + " blocks");
     }
-    std::int64_t selected = 0, block = 0;
+    std::int64_t selected = 0;
     kin::Frame frame;
     bool first = true;
     while (source.next(frame)) {
       // The block of the selection's frame `selected`: as --shard K/B --shard-by block parts it.
-      while (any_block && selected >= total * (block + 1) / blocks) ++block;
+      const std::int64_t block = any_block ? kin::block_of(selected, total, blocks) : 0;
       kin::tools::in_context_of(source.where(), [&] {
         for (auto& r : requests) {
           const std::size_t k = r.per_block ? static_cast<std::size_t>(block) : 0;

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     input.columns.push_back("id");
     auto run = kin::tools::open_time_run(app, input, time);
     settings.max_lag = run.max_lag, settings.run_frames = run.frames, settings.blocks = time.blocks;
-    settings.shard_k = run.origins.k, settings.shard_n = run.origins.n;
+    settings.shard_k = run.origins.k, settings.shard_n = run.origins.n, settings.shard_blocks = run.origins.blocks;
     settings.dt = time.dt;
     kin::VacfStatistic vacf(settings);
     kin::Frame frame;

@@ -1,11 +1,13 @@
 #include "kin/formats/frame_source.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 #include "kin/error.hpp"
 #include "kin/formats/output_check.hpp"
 #include "kin/formats/series.hpp"
 #include "kin/frame_check.hpp"
+#include "kin/partition.hpp"
 
 namespace kin::formats {
 
@@ -27,8 +29,7 @@ bool FrameSource::in_shard(std::int64_t s) {
   if (block_end_ < 0) {
     // A first pass: how many frames the selection holds, then this part's run of them.
     const std::int64_t total = count_selected();
-    block_first_ = total * (shard.k - 1) / shard.n;
-    block_end_ = total * shard.k / shard.n;
+    std::tie(block_first_, block_end_) = block_range(total, shard.k - 1, shard.n);
   }
   return s >= block_first_ && s < block_end_;
 }

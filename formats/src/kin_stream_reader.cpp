@@ -6,7 +6,6 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-#include <unordered_set>
 
 #include "kin/error.hpp"
 #include "kin/frame_check.hpp"
@@ -207,10 +206,8 @@ void kin_stream::decode_frame(PayloadSource& p, Frame& frame, const Reader& read
     frame.meta.set(key, std::string(text(p)));
   }
   frame.resize(static_cast<std::size_t>(n));
-  std::unordered_set<std::string> seen;  // (a column left out by the selection is named too)
   for (auto k = value<std::uint32_t>(p); k > 0; --k) {
     const std::string column(text(p));
-    if (!seen.insert(column).second) throw Error(where + ": column '" + printable(column) + "' twice");
     try {
       check_column_name(column);  // (the columns passed over too: the file is bad either way)
     } catch (const Error& e) {
@@ -218,6 +215,8 @@ void kin_stream::decode_frame(PayloadSource& p, Frame& frame, const Reader& read
     }
     const auto code = value<std::uint8_t>(p);
     const bool keep = reader.keeps(column);
+    // (Of the columns passed over, one named twice does no harm.)
+    if (keep && frame.has(column)) throw Error(where + ": column '" + printable(column) + "' twice");
     if (code == kin_stream::kInteger || code == kin_stream::kReal) {
       const auto bytes = static_cast<std::size_t>(n) * 8;
       if (!keep) {

@@ -310,7 +310,8 @@ class Msd(Statistic):
     Lees-Edwards images, the affine flow taken off each step (gdot: the rate, "auto" (fitted
     in each frame), else the frames'),
     with the non-Gaussian alpha2 and the diffusion coefficients D (half the slope of msd over the
-    lags from fit_from max_lag on, errors from `blocks` blocks of origins). origin="first":
+    lags from fit_from max_lag on, errors from `blocks` blocks of origins: 0, 5 or one an origin
+    in a shorter run). origin="first":
     LAMMPS's compute msd. drift="keep": the flow's drift is not taken off (LAMMPS, MDAnalysis).
     Frames evenly spaced in time (their time, else dt). shard (K, N): the K-th of N parts of the
     origins; give it every frame of the run. Pairs a frame lacks the grain of take no part.
@@ -318,7 +319,7 @@ class Msd(Statistic):
 
     kind = "msd"
 
-    def __init__(self, run_frames, max_lag=0, blocks=5, origin="all", fit_from=0.5, drift="remove", dt=None,
+    def __init__(self, run_frames, max_lag=0, blocks=0, origin="all", fit_from=0.5, drift="remove", dt=None,
                  shard=(1, 1), gdot=None):
         super().__init__()
         self._msd(max_lag, run_frames, blocks, origin, fit_from, drift, dt, tuple(shard), gdot)
@@ -333,6 +334,6 @@ class Vacf(Statistic):
 
     kind = "vacf"
 
-    def __init__(self, run_frames, columns=("dvx", "dvy"), max_lag=0, blocks=5, dt=None, shard=(1, 1)):
+    def __init__(self, run_frames, columns=("dvx", "dvy"), max_lag=0, blocks=0, dt=None, shard=(1, 1)):
         super().__init__()
         self._vacf(_names(columns), max_lag, run_frames, blocks, dt, tuple(shard))

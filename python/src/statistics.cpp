@@ -63,7 +63,7 @@ LagSettings lag_settings(std::int64_t max_lag, std::int64_t run_frames, int bloc
   if (run_frames < 2) throw UsageError("run_frames: the run's frame count, at least 2");
   if (max_lag < 0) throw UsageError("max_lag: a number of frames (0: half the run)");
   max_lag = run_max_lag(max_lag, run_frames);
-  if (blocks < 1) throw UsageError("blocks must be at least 1");
+  if (blocks < 0) throw UsageError("blocks must be at least 1 (0: the default)");
   if (dt) require_positive("dt", *dt);
   if (shard.second < 1 || shard.first < 1 || shard.first > shard.second) {
     throw UsageError("shard: expected (K, N) with 1 <= K <= N");

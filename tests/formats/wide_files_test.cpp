@@ -2,7 +2,7 @@
 // 14: 10k, 20k, 40k columns took 0.10, 0.24, 1.14 s, and 2M never finished): a frame of 10^5
 // columns, or of 10^5 metadata entries, is read in under a second in every format that holds
 // them, and one of twice as many in at most 2.5 times as long. On a shared machine each time is
-// the process's CPU time (the other programs' load left out), the best of three reads, the two
+// the process's CPU time (the other programs' load left out), the best of five reads, the two
 // sizes taken in turn; each read starts with the freed memory given back to the system, as a
 // tool's process starts with none (else 10^5 columns reuse the pages of the read before, while
 // 2x10^5, past glibc's trim threshold, fault theirs in each time: the allocator's step, not kin's).
@@ -105,7 +105,7 @@ Times time_reading(const std::function<std::string(std::size_t)>& make,
                    const std::function<std::size_t(const std::string&)>& read) {
   const std::string small = make(kColumns), big = make(2 * kColumns);
   Times t;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 5; ++k) {
     for (const bool twice : {false, true}) {
       malloc_trim(0);
       const double start = cpu_seconds();

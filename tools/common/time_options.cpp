@@ -10,8 +10,9 @@ namespace kin::tools {
 void add_time_options(CLI::App& app, TimeOptions& o) {
   app.add_option("--max-lag", o.max_lag, "The longest lag, in frames (default: half the frames)")
       ->check(integer_range(1, 1 << 30));
-  app.add_option("--blocks", o.blocks, "Blocks of consecutive origins for the errors")
-      ->capture_default_str()
+  app.add_option("--blocks", o.blocks,
+                 "Blocks of consecutive origins for the errors (default 5, or one an origin in a run of fewer; "
+                 "at most the run's origins, its frames less one)")
       ->check(integer_range(1, 1000));
   add_dt_option(app, o.dt);
 }

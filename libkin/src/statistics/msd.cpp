@@ -52,7 +52,7 @@ void MsdStatistic::add(const Frame& frame) {
   const std::int64_t k = frames_++;
   if (k == 0) dim_ = frame.dim;
   check_even_time(k, tracker_.time(), first_time_, dt_);
-  const bool mine = k % settings_.shard_n == settings_.shard_k - 1 && (!settings_.first_origin_only || k == 0);
+  const bool mine = settings_.owns(k) && (!settings_.first_origin_only || k == 0);
   if (mine) own_part().add(frame);  // the part record holds the origins
   if (k == 0) {
     grains_ = tracker_.ids().size();
@@ -137,7 +137,7 @@ void MsdStatistic::take_pending() const {
 #pragma omp for schedule(static) nowait
       for (std::int64_t lag = 1; lag <= settings_.max_lag; ++lag) {
         const std::int64_t origin = k - lag;
-        if (origin < 0 || origin % settings_.shard_n != settings_.shard_k - 1) continue;
+        if (origin < 0 || !settings_.owns(origin)) continue;
         if (settings_.first_origin_only && origin != 0) continue;
         const std::size_t then = static_cast<std::size_t>(origin) % slots_;
         Sums& s = sums_[static_cast<std::size_t>(block_of(origin) * settings_.max_lag + lag - 1)];

@@ -75,7 +75,7 @@ void VacfStatistic::add(const Frame& frame) {
     }
   }
   if (common == 0) throw Error("the frame has no id in common with the first frame");
-  if (k % settings_.shard_n == settings_.shard_k - 1) {
+  if (settings_.owns(k)) {
     own_part().add(frame);  // the part record holds the origins
   }
   window_.push_back(std::move(now));
@@ -83,7 +83,7 @@ void VacfStatistic::add(const Frame& frame) {
   const Held& last = window_.back();
   for (const Held& then : window_) {
     const std::int64_t lag = k - then.index, origin = then.index;
-    if (origin % settings_.shard_n != settings_.shard_k - 1) continue;
+    if (!settings_.owns(origin)) continue;
     const std::size_t s = slot(block_of(origin), lag);
     ++origins_[s];
     for (std::size_t i = 0; i < ids_.size(); ++i) {

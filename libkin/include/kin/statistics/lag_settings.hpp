@@ -7,12 +7,22 @@
 
 namespace kin {
 
+inline constexpr int kDefaultBlocks = 5;
+
 struct LagSettings {
   std::int64_t max_lag = 1;               // in frames
   std::int64_t run_frames = 0;            // the run's frame count (the origins' blocks), > max_lag
-  int blocks = 5;                         // of origins, for the errors (1: no error)
-  std::int64_t shard_k = 1, shard_n = 1;  // the origins o with o % shard_n == shard_k - 1
-  std::optional<double> dt;               // the time between frames, for frames that carry none
+  // Blocks of origins, for the errors (1: no error); 0, the default: kDefaultBlocks, or one an
+  // origin when the run has fewer (a run of F frames has F - 1 origins). More are refused.
+  int blocks = 0;
+  // The part of the origins a shard owns: shard_k of shard_n by stride (o % shard_n == shard_k - 1)
+  // or, shard_blocks, the shard_k-th block of consecutive origins (kin/partition.hpp).
+  std::int64_t shard_k = 1, shard_n = 1;
+  bool shard_blocks = false;
+  std::optional<double> dt;  // the time between frames, for frames that carry none; it wins over theirs
+
+  // Whether origin o (from 0) of the run's run_frames is this shard's.
+  bool owns(std::int64_t origin) const;
 };
 
 // The longest lag of a run of `frames` frames: the one asked for (0: half the frames, the
