@@ -139,7 +139,7 @@ endforeach()
 # Hostile input and faults: malformed and contradictory files, absurd options, damaged
 # checkpoints, signals, outputs onto devices and pipes.
 foreach(script outputs_test data_loss_test crashes_test silent_test traps_test checkpoint_test readers_test options_test analyses_test
-               frames_test rates_test merges_test output_rules_test)
+               frames_test rates_test merges_test output_rules_test time_axis_test)
   add_test(NAME hostile.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/${script}.sh ${KIN_TOOLS_DIR})
   set_tests_properties(hostile.${script} PROPERTIES LABELS tools)
 endforeach()

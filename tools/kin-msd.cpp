@@ -16,8 +16,9 @@ int main(int argc, char** argv) {
       "grain pairs, and the exact sums per block of origins; the header: D_x, D_y (D_z), half the least-squares "
       "slope of msd over the lags from --fit-from of --max-lag on, with errors from --blocks blocks of origins. "
       "Over every time origin, or --origin first (LAMMPS's compute msd). The flow's drift (each step's mean nonaffine "
-      "displacement) is taken off unless --drift keep. Frames must be evenly spaced in time "
-      "(their time, else --dt). --shard K/N takes the K-th of N parts of the origins (every frame is read): "
+      "displacement) is taken off unless --drift keep. Frames must be evenly spaced in steps and time "
+      "(their time, or --dt, which wins over it). --shard K/N takes the K-th of N parts of the origins (every frame is "
+      "read): "
       "kin-merge adds the parts up into the whole run's table.",
       "kin-msd"};
   kin::tools::FrameInput input;

@@ -17,7 +17,9 @@ int main(int argc, char** argv) {
       "the strain E, shear_strain and volumetric_strain, as columns D2min shear_strain volumetric_strain, "
       "Fxx Fxy Fyx Fyy (3D: all nine), Exx Eyy Exy (3D: and Ezz Exz Eyz) and strain_neighbours. The reference is "
       "--lag K frames before (default 1; the first K frames are not written) or the fixed frame --reference N "
-      "(0 the first; the frames before it are not written). Grains are followed by id through periodic and "
+      "(0 the first; the frames before it are not written). A shard (--shard K/N) reads the frames its own are "
+      "measured against too, and gives each the numbers of the unsplit run; the grains are followed from each "
+      "reference frame anew, so the time grows with --lag. Grains are followed by id through periodic and "
       "Lees-Edwards images (shear rate from --gdot or the frames), so a neighbour is the same image at both "
       "times however far the grains went. --convention ovito (the default: OVITO's Atomic Strain; neighbours in "
       "the reference frame; D2min not divided by their count; E = (F^T F - I)/2; von Mises shear strain; 2D as "
@@ -56,12 +58,19 @@ int main(int argc, char** argv) {
   kin::tools::add_verbosity(app, verbosity);
   return kin::tools::run(app, argc, argv, [&] {
     options.convention = *kin::parse_strain_convention(convention);
+    // A shard reads the frames its own are measured against: the lag before each, or all from
+    // the fixed reference on.
+    if (reference) {
+      input.context.from = *reference;
+    } else {
+      input.context.before = lag;
+    }
     std::optional<kin::AtomicStrain> strain;
     std::int64_t frames = 0;
     kin::StrainCounts total;
     kin::tools::filter_frames_in_order(
         app, input, output,
-        [&](kin::Frame& frame) {
+        [&](kin::Frame& frame, const kin::tools::FrameSource& source) {
           // A tilted box with no shear rate is refused: the image across y would stand still.
           kin::tools::resolve_shear_rate(frame, gdot, false, kin::ShearRateUse::Flow);
           if (!strain) {
@@ -69,8 +78,8 @@ int main(int argc, char** argv) {
             if (verbosity.verbose) kin::tools::info(kin::tools::describe_cutoff(frame, neighbours));
             strain.emplace(options, kin::StrainReference{lag, reference}, kin::GrainTracker::Options{dt});
           }
-          ++frames;
-          const auto counts = strain->add(frame);
+          frames += source.in_part();
+          const auto counts = strain->add(frame, source.selected_index(), source.in_part());
           if (!counts) return false;
           total += *counts;
           return true;
@@ -80,7 +89,7 @@ int main(int argc, char** argv) {
                  (reference ? "--reference " + std::to_string(*reference) + " is not among them"
                             : "--lag " + std::to_string(lag) + " needs more than " + std::to_string(lag));
         });
-    for (const auto& note : strain->tracker().notes()) kin::tools::info(note);
+    for (const auto& note : strain->notes()) kin::tools::info(note);
     const std::int64_t skipped = reference ? *reference : lag;
     kin::tools::info("grains " + std::to_string(total.grains) + " (" + std::string(kin::to_string(options.convention)) +
                      " convention; the first " + std::to_string(skipped) +

@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
       "and normalised by its value at 0 (C_COL), with the pairs and the exact sums per block of origins; the "
       "header: COL.integral, the trapezoid integral of vacf_COL from 0 to --max-lag (Green-Kubo: that "
       "component's diffusion coefficient, kin-msd's D), its error from --blocks blocks of origins, and "
-      "COL.integral_time, that of C. Frames evenly spaced in time (their time, else --dt). --shard K/N takes the "
+      "COL.integral_time, that of C; a grain pair with a NaN value of a column takes no part, counted as COL.nan. "
+      "Frames evenly spaced in steps and time (their time, or --dt, which wins over it). --shard K/N takes the "
       "K-th of N parts of the origins (every frame is read); kin-merge adds them up.",
       "kin-vacf"};
   kin::tools::FrameInput input;

@@ -34,10 +34,23 @@ bool FrameSource::in_shard(std::int64_t s) {
   return s >= block_first_ && s < block_end_;
 }
 
-std::int64_t FrameSource::count_selected() const {
+// A frame of the selection another frame of the shard is measured against (or follows from).
+bool FrameSource::in_context(std::int64_t s) {
+  const Shard& shard = options_.shard;
+  const ShardContext& c = options_.context;
+  if (shard.whole() || (c.before == 0 && !c.from)) return false;
+  in_shard(s);  // (a shard by blocks knows its frames after a first pass)
+  if (c.from) return s >= *c.from && (!shard.blocks || s < block_end_);
+  if (shard.blocks) return s >= block_first_ - c.before && s < block_first_;
+  // The shard's next own frame after s, by stride.
+  const std::int64_t next = s + 1 + (((shard.k - 1 - (s + 1)) % shard.n) + shard.n) % shard.n;
+  return next - s <= c.before;
+}
+
+std::int64_t FrameSource::count_selected(const std::string& what_for) const {
   std::int64_t total = 0, index_all = 0;
   for (const auto& path : paths_) {
-    if (path == "-") throw Error("blocks of frames are counted first: give files, not stdin");
+    if (path == "-") throw Error("stdin: " + what_for + " are counted first: give files, not stdin");
     auto r = open_reader(path);
     while (!options_.frames.past_end(index_all) && r->skip()) total += options_.frames.wanted(index_all++);
   }
@@ -75,7 +88,8 @@ bool FrameSource::next(Frame& frame) {
     }
     bool got = false;
     const bool selected = frames.wanted(index_);
-    if (!selected || !in_shard(selected_)) {
+    const bool own = selected && in_shard(selected_);
+    if (!selected || (!own && !in_context(selected_))) {
       got = reader_->skip();
       selected_ += got && selected;
     } else {
@@ -95,10 +109,12 @@ bool FrameSource::next(Frame& frame) {
         } catch (const Error& e) {
           throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": " + e.what());
         }
-        part_.add(frame);
+        in_part_ = own;
+        if (own) part_.add(frame);
         if (!boxed.empty() && !said_box_ && options_.tell) options_.tell(false, "box: " + boxed);
         said_box_ = said_box_ || !boxed.empty();
-        ++index_, ++file_index_, ++used_, ++selected_;
+        ++index_, ++file_index_, ++selected_;
+        used_ += own;
         tell_notes();
         return true;
       }

@@ -1,6 +1,7 @@
 #include "kin/strain.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -114,8 +115,15 @@ struct Buffers {
 
 }  // namespace
 
+// The grains followed from one frame that may be a reference: its tracker, and that frame then.
+struct Window {
+  std::int64_t start = 0, last = 0;  // the reference frame's index, and the last frame's followed
+  GrainTracker tracker;
+  Snapshot reference;
+};
+
 struct AtomicStrain::Workspace {
-  std::deque<Snapshot> kept;
+  std::deque<Window> windows;  // by start
   Buffers buffers;
 };
 
@@ -124,7 +132,7 @@ AtomicStrain::AtomicStrain(AtomicStrain&&) noexcept = default;
 AtomicStrain& AtomicStrain::operator=(AtomicStrain&&) noexcept = default;
 
 AtomicStrain::AtomicStrain(StrainOptions options, StrainReference reference, GrainTracker::Options tracking)
-    : options_(options), reference_(reference), tracker_(tracking), work_(std::make_unique<Workspace>()) {
+    : options_(options), reference_(reference), tracking_(tracking), work_(std::make_unique<Workspace>()) {
   if (reference_.frame) {
     if (*reference_.frame < 0) throw Error("the reference frame's index must not be negative");
   } else if (reference_.lag < 1) {
@@ -295,35 +303,53 @@ StrainCounts strain_columns(Frame& frame, const Snapshot& ref, const Snapshot& n
 
 }  // namespace
 
-std::optional<StrainCounts> AtomicStrain::add(Frame& frame) {
-  tracker_.add(frame);
-  const std::int64_t index = tracker_.frames() - 1;
+std::optional<StrainCounts> AtomicStrain::add(Frame& frame) { return add(frame, next_index_, true); }
+
+std::optional<StrainCounts> AtomicStrain::add(Frame& frame, std::int64_t index, bool measure) {
+  if (index < next_index_) {
+    throw Error("frame " + std::to_string(index) + " comes after frame " + std::to_string(next_index_ - 1));
+  }
+  next_index_ = index + 1;
   Workspace& w = *work_;
   const bool fixed = reference_.frame.has_value();
-  if (fixed) {
-    if (index < *reference_.frame) return std::nullopt;
-    if (index == *reference_.frame) w.kept.push_back(snapshot_of(frame, index, tracker_));
+  const std::int64_t ref_index = fixed ? *reference_.frame : index - reference_.lag;
+  if (fixed && index < *reference_.frame) return std::nullopt;
+  // A window a frame is missing from can measure nothing after it; one past the lag, nothing.
+  std::erase_if(w.windows, [&](const Window& x) { return x.last != index - 1 || (!fixed && x.start < ref_index); });
+  for (Window& x : w.windows) {
+    x.tracker.add(frame);
+    x.last = index;
   }
-  Snapshot now = snapshot_of(frame, index, tracker_);
-  std::optional<StrainCounts> counts;
-  if (fixed || index >= reference_.lag) {
-    const Snapshot& ref = w.kept.front();
-    double cutoff = options_.cutoff;
-    if (cutoff == 0.0) {
-      if (!ref.diameter) {
-        throw Error(
-            "the reference frame has no radius column nor mean_diameter metadata: give the cutoff or the diameter");
-      }
-      cutoff = 2.0 * *ref.diameter;
+  if (!fixed || index == *reference_.frame) {
+    Window& x = w.windows.emplace_back(Window{index, index, GrainTracker(tracking_), {}});
+    x.tracker.add(frame);
+    x.reference = snapshot_of(frame, index, x.tracker);
+  }
+  for (const Window& x : w.windows) {
+    for (const auto& note : x.tracker.notes()) {
+      if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
     }
-    const std::size_t grains = tracker_.ids().size();
-    counts = frame.dim == 2 ? strain_columns<2>(frame, ref, now, grains, options_, cutoff, w.buffers)
-                            : strain_columns<3>(frame, ref, now, grains, options_, cutoff, w.buffers);
   }
-  if (!fixed) {
-    w.kept.push_back(std::move(now));
-    if (static_cast<std::int64_t>(w.kept.size()) > reference_.lag) w.kept.pop_front();
+  if (!measure || ref_index < 0) return std::nullopt;
+  const auto from =
+      std::find_if(w.windows.begin(), w.windows.end(), [&](const Window& x) { return x.start == ref_index; });
+  if (from == w.windows.end()) {
+    throw Error("frame " + std::to_string(ref_index) + ", its reference, or a frame after it was not given");
   }
+  const Snapshot& ref = from->reference;
+  const Snapshot now = snapshot_of(frame, index, from->tracker);
+  double cutoff = options_.cutoff;
+  if (cutoff == 0.0) {
+    if (!ref.diameter) {
+      throw Error(
+          "the reference frame has no radius column nor mean_diameter metadata: give the cutoff or the diameter");
+    }
+    cutoff = 2.0 * *ref.diameter;
+  }
+  const std::size_t grains = from->tracker.ids().size();
+  const StrainCounts counts = frame.dim == 2 ? strain_columns<2>(frame, ref, now, grains, options_, cutoff, w.buffers)
+                                             : strain_columns<3>(frame, ref, now, grains, options_, cutoff, w.buffers);
+  if (!fixed) w.windows.erase(from);  // (no later frame is measured against it)
   return counts;
 }
 

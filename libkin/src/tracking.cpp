@@ -106,10 +106,16 @@ void GrainTracker::add(const Frame& frame) {
       throw Error("grain " + std::to_string(id[k]) + " has a position that is not finite");
     }
   }
+  // A time between frames given wins over the frames' own (whose text may be too short for them).
   double t = frame.time;
-  if (std::isnan(t)) {
-    if (!options_.dt) throw Error("the frame carries no time: give the time between frames (--dt)");
+  if (options_.dt) {
+    if (!std::isnan(t)) {
+      const std::string note = "the frames' times are not used: they are spaced by the time between frames given";
+      if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
+    }
     t = static_cast<double>(frames_) * *options_.dt;
+  } else if (std::isnan(t)) {
+    throw Error("the frame carries no time: give the time between frames (--dt)");
   }
   if (frames_ == 0) {
     dim_ = frame.dim;

@@ -58,7 +58,7 @@ class PyStrain {
     d["cutoff"] = options_.cutoff;
     return d;
   }
-  std::vector<std::string> notes() const { return strain_ ? strain_->tracker().notes() : std::vector<std::string>{}; }
+  std::vector<std::string> notes() const { return strain_ ? strain_->notes() : std::vector<std::string>{}; }
 
  private:
   StrainOptions options_;

@@ -67,7 +67,7 @@ expect_status 1 "$TOOLS/kin-msd" -q --max-lag 2 noids.xyz
 grep -q "no id column" "$work/err" && pass || fail "no ids: $(cat "$work/err")"
 "$TOOLS/kin-convert" -q --frames 0:3 run.xyz a.xyz && "$TOOLS/kin-convert" -q --frames 4:8 run.xyz b.xyz
 expect_status 1 "$TOOLS/kin-msd" -q --max-lag 2 a.xyz b.xyz
-grep -q "not evenly spaced in time" "$work/err" && pass || fail "uneven: $(cat "$work/err")"
+grep -q "not evenly spaced in steps: frame 3 is at step 9810, 8829 expected" "$work/err" && pass || fail "uneven: $(cat "$work/err")"
 expect_status 2 "$TOOLS/kin-msd" -q --max-lag 11 run.xyz
 expect_stderr "kin-msd: error: --max-lag 11 is not shorter than the run (11 frames)"
 finish

@@ -118,14 +118,15 @@ formats::Format output_format(const FrameOutput& output) {
 }  // namespace
 
 PartRecord filter_frames_in_order(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
-                                  const std::function<bool(Frame&)>& fn, const std::function<std::string()>& why_none) {
+                                  const std::function<bool(Frame&, const FrameSource&)>& fn,
+                                  const std::function<std::string()>& why_none) {
   const formats::Format format = output_format(output);
   FrameSource source = open_frames(app, input);
   Frame frame;
   std::unique_ptr<formats::Writer> writer;
   while (source.next(frame)) {
     bool keep = false;
-    in_context_of(source.where(), [&] { keep = fn(frame); });
+    in_context_of(source.where(), [&] { keep = fn(frame, source); });
     if (!keep) continue;
     if (!writer) writer = formats::open_writer(output.path, format);  // nothing written, no file
     writer->write(frame);

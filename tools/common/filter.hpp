@@ -18,10 +18,13 @@ namespace kin::tools {
 PartRecord filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
                          const std::function<void(Frame&)>& fn);
 // A filter whose frames depend on the ones before (kin-strain): fn sees the frames one at a
-// time, in input order, with every thread inside it, and says whether the frame is written
-// (false: it is left out). An input that leaves no frame written is an error: why_none says why.
+// time, in input order, with every thread inside it, and the source they come from (whether a
+// frame is the part's own or context, its index in the selection), and says whether the frame
+// is written (false: it is left out). An input that leaves no frame written is an error:
+// why_none says why.
 PartRecord filter_frames_in_order(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
-                                  const std::function<bool(Frame&)>& fn, const std::function<std::string()>& why_none);
+                                  const std::function<bool(Frame&, const FrameSource&)>& fn,
+                                  const std::function<std::string()>& why_none);
 int filter_threads();  // the most threads that run fn at once
 int filter_thread();   // which of them runs this call, from 0
 

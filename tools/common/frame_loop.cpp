@@ -22,6 +22,7 @@ FrameSource open_frames(const CLI::App& app, const FrameInput& input) {
                                       .columns = input.columns,
                                       .dim = input.dim,
                                       .boxes = {},
+                                      .context = input.context,
                                       .tell = [](bool warning, const std::string& text) {
                                         if (warning) {
                                           warn(text);

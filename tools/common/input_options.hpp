@@ -21,6 +21,8 @@ struct FrameInput {
   int dim = 0;  // --dim: 2 or 3 when the user says, 0 from the input
   // --box, --box-from, --periodic: the box of frames whose files hold none or hold it wrong.
   std::string box, box_from, periodic;
+  // The frames a shard's own frames are measured against (kin-strain's references), read too.
+  formats::ShardContext context;
 };
 void add_frame_input(CLI::App& app, FrameInput& input);
 // --dim 2|3 (add_frame_input declares it; for tools with inputs of their own).

@@ -25,7 +25,7 @@ TimeRun open_time_run(const CLI::App& app, FrameInput& input, const TimeOptions&
   const Shard origins = input.shard;
   input.shard = {};
   FrameSource source = open_frames(app, input);
-  const std::int64_t frames = source.count_selected();
+  const std::int64_t frames = source.count_selected("the run's frames (its longest lag and blocks of origins)");
   return {std::move(source), origins, frames, run_max_lag(o.max_lag, frames)};
 }
 

@@ -14,8 +14,6 @@ inline std::pair<std::int64_t, std::int64_t> block_range(std::int64_t n, std::in
 }
 
 // The block holding thing i (0 <= i < n): the largest b with floor(n b / B) <= i.
-inline std::int64_t block_of(std::int64_t i, std::int64_t n, std::int64_t blocks) {
-  return ((i + 1) * blocks - 1) / n;
-}
+inline std::int64_t block_of(std::int64_t i, std::int64_t n, std::int64_t blocks) { return ((i + 1) * blocks - 1) / n; }
 
 }  // namespace kin

@@ -34,7 +34,9 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "kin/frame.hpp"
 #include "kin/tracking.hpp"
@@ -76,6 +78,12 @@ struct StrainReference {
 // Frames in time order in, strain columns added to each one that has its reference:
 // D2min, shear_strain, volumetric_strain, F (Fxx Fxy Fyx Fyy; 3D all nine), E (Exx Eyy Exy;
 // 3D Exx Eyy Ezz Exy Exz Eyz) and strain_neighbours.
+//
+// A frame's strain depends on its reference and the frames between them alone: the grains are
+// followed from each reference frame anew (a GrainTracker per frame that may be a reference, lag
+// of them alive with a lag, one with a fixed frame), so that a part of a run (--shard) given the
+// frames its frames are measured against gives each frame the numbers of the whole run, bit for
+// bit. The cost of following grains grows with the lag.
 class AtomicStrain {
  public:
   // Throws kin::Error on a meaningless option (a negative lag or frame, a lag of 0 without a
@@ -90,14 +98,22 @@ class AtomicStrain {
   // fixed one, gets F = I. Throws when no cutoff is given and the reference frame has no mean
   // diameter, or when the cutoff is too long for the box (kin::find_pairs).
   std::optional<StrainCounts> add(Frame& frame);
-  const GrainTracker& tracker() const { return tracker_; }
+  // The same for frame `index` of the run (from 0; the run's frames need not all come, but a
+  // measured frame's reference and the frames between them must), measured or only followed
+  // (measure false: a frame another is measured against, not one of the part's own). Throws
+  // when a measured frame's reference, or a frame after it, did not come.
+  std::optional<StrainCounts> add(Frame& frame, std::int64_t index, bool measure);
+  // How the grains were followed (GrainTracker::notes), each once.
+  const std::vector<std::string>& notes() const { return notes_; }
 
  private:
-  struct Workspace;  // the frames a later one may be measured against, and the buffers
+  struct Workspace;  // the trackers from each reference frame alive, and the buffers
   StrainOptions options_;
   StrainReference reference_;
-  GrainTracker tracker_;
+  GrainTracker::Options tracking_;
   std::unique_ptr<Workspace> work_;
+  std::int64_t next_index_ = 0;
+  std::vector<std::string> notes_;
 };
 
 }  // namespace kin

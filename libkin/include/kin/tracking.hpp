@@ -37,7 +37,7 @@ bool ids_in_file_order(const Frame& frame);
 class GrainTracker {
  public:
   struct Options {
-    std::optional<double> dt;  // the time between frames, for frames that carry none
+    std::optional<double> dt;  // the time between frames: for frames that carry none, and over theirs
     // Take each step's mean nonaffine displacement (over the grains in both frames) off every
     // grain's: a uniform drift of the whole flow is not the grains' own motion. LAMMPS's shear
     // profile is zero at the box's lower edge, so its grains stream at gdot Ly / 2 along x

@@ -1,9 +1,12 @@
 #include "kin/statistics/lag_settings.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "kin/error.hpp"
+#include "kin/number_format.hpp"
 #include "kin/partition.hpp"
+#include "kin/statistic.hpp"
 
 namespace kin {
 
@@ -12,6 +15,43 @@ bool LagSettings::owns(std::int64_t origin) const {
   if (!shard_blocks) return origin % shard_n == shard_k - 1;
   const auto [first, end] = block_range(run_frames, shard_k - 1, shard_n);
   return origin >= first && origin < end;
+}
+
+void EvenSpacing::add(std::int64_t k, std::int64_t step, double t) {
+  last_step_ = step;
+  if (k == 0) {
+    first_step_ = step, first_time_ = last_time_ = t;
+    return;
+  }
+  if (k == 1) step_ = step - first_step_;
+  if (step_ < 0) throw Error("the frame's step " + std::to_string(step) + " is before the first frame's");
+  // (Frames whose steps do not advance say nothing of their spacing in steps.)
+  if (step_ > 0 && step != first_step_ + k * step_) {
+    throw Error("the frames are not evenly spaced in steps: frame " + std::to_string(k) + " is at step " +
+                std::to_string(step) + ", " + std::to_string(first_step_ + k * step_) + " expected (every " +
+                std::to_string(step_) + " from the first two): is a snapshot missing?");
+  }
+  const double interval = t - last_time_, mean = k == 1 ? interval : dt_;
+  if (!(interval > 0.0)) {
+    throw Error("the frame's time " + format_number(t) + " is not after the last frame's (" +
+                format_number(last_time_) + ")");
+  }
+  if (std::abs(interval - mean) > 1e-6 * mean + 1e-12 * std::abs(t)) {
+    throw Error("the frames are not evenly spaced in time: frame " + std::to_string(k) + " is at " + format_number(t) +
+                ", " + format_number(last_time_ + mean) + " expected (dt " + format_number(mean) +
+                "); give the time between frames (--dt), which wins over the frames' times");
+  }
+  last_time_ = t;
+  dt_ = (t - first_time_) / static_cast<double>(k);
+}
+
+void EvenSpacing::require_same(const EvenSpacing& other) const {
+  const std::string theirs = other.steps(), mine = steps();
+  if (!theirs.empty() && !mine.empty() && theirs != mine) {
+    throw Error("it is of other frames (steps " + theirs + " here, " + mine +
+                " in the first table): parts of one run split its origins (shard), each reading every frame");
+  }
+  kin::require_same("dt", format_number(other.dt_), format_number(dt_));
 }
 
 std::int64_t run_max_lag(std::int64_t asked, std::int64_t frames) {

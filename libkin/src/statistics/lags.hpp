@@ -39,24 +39,4 @@ inline int origin_block(std::int64_t origin, int blocks, std::int64_t run_frames
   return static_cast<int>(block_of(origin, run_frames, blocks));
 }
 
-// Frame k (from 0) at time t of frames evenly spaced in time: sets first (k 0) and dt (k 1, the
-// spacing of the first two), and throws kin::Error for a later frame not at first + k dt (to
-// 1e-9).
-inline void check_even_time(std::int64_t k, double t, double& first, double& dt) {
-  if (k == 0) {
-    first = t;
-    return;
-  }
-  if (k == 1) {
-    dt = t - first;
-    if (!(dt > 0.0)) throw Error("the frame's time " + format_number(t) + " is not after the first frame's");
-    return;
-  }
-  const double expected = first + static_cast<double>(k) * dt;
-  if (std::abs(t - expected) > 1e-9 * std::max(std::abs(expected), dt)) {
-    throw Error("the frames are not evenly spaced in time: frame " + std::to_string(k) + " is at " + format_number(t) +
-                ", " + format_number(expected) + " expected (dt " + format_number(dt) + " from the first two)");
-  }
-}
-
 }  // namespace kin

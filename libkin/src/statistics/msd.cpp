@@ -51,7 +51,7 @@ void MsdStatistic::add(const Frame& frame) {
   flow_.observe(format_number(affine_shear_rate(frame)));
   const std::int64_t k = frames_++;
   if (k == 0) dim_ = frame.dim;
-  check_even_time(k, tracker_.time(), first_time_, dt_);
+  spacing_.add(k, frame.step, tracker_.time());
   const bool mine = settings_.owns(k) && (!settings_.first_origin_only || k == 0);
   if (mine) own_part().add(frame);  // the part record holds the origins
   if (k == 0) {
@@ -192,7 +192,7 @@ double MsdStatistic::slope(int axis, int block) const {
   for (std::int64_t lag = first; lag <= settings_.max_lag; ++lag) {
     const Sums s = block < 0 ? total(lag) : at(block, lag);
     if (!s.pairs) continue;
-    const double tau = static_cast<double>(lag) * dt_, m = s.d2[axis] / static_cast<double>(s.pairs);
+    const double tau = static_cast<double>(lag) * spacing_.dt(), m = s.d2[axis] / static_cast<double>(s.pairs);
     n += 1, st += tau, sm += m, stt += tau * tau, stm += tau * m;
   }
   if (n < 2) return kNaN;
@@ -233,7 +233,8 @@ Table MsdStatistic::table() const {
   set_meta(t, "statistic", std::string(kName));
   write_part(t);
   set_meta(t, "dimension", std::int64_t{dim_});
-  set_meta(t, "dt", dt_);
+  set_meta(t, "dt", spacing_.dt());
+  set_meta(t, "run_steps", spacing_.steps());
   set_meta(t, "max_lag", settings_.max_lag);
   set_meta(t, "origins", std::string(settings_.first_origin_only ? "first" : "all"));
   set_meta(t, "run_frames", settings_.run_frames);
@@ -270,7 +271,7 @@ Table MsdStatistic::table() const {
   for (std::int64_t l = 1; l <= settings_.max_lag; ++l) {
     const Sums s = total(l);
     lag.push_back(l);
-    tau.push_back(static_cast<double>(l) * dt_);
+    tau.push_back(static_cast<double>(l) * spacing_.dt());
     for (int a = 0; a < dim_; ++a) msd[static_cast<std::size_t>(a)]->push_back(this->msd(a, l));
     for (int a = 0; a < dim_; ++a) alpha[static_cast<std::size_t>(a)]->push_back(alpha2(a, l));
     origins.push_back(s.origins);
@@ -300,7 +301,10 @@ std::unique_ptr<Statistic> MsdStatistic::from_table(const Table& t) {
   settings.remove_drift = drift && *drift == "removed";
   auto r = std::make_unique<MsdStatistic>(settings);
   r->dim_ = static_cast<int>(t.meta_number("dimension"));
-  r->dt_ = t.meta_number("dt");
+  {
+    const auto* steps = t.meta.find("run_steps");
+    r->spacing_.set(t.meta_number("dt"), steps ? *steps : "");
+  }
   r->skipped_ = static_cast<std::int64_t>(t.meta_number("skipped_pairs"));
   if (const auto* flow = t.meta.find("affine_shear_rate"); flow && *flow != "none") r->flow_.set(*flow);
   if (t.rows() != static_cast<std::size_t>(settings.max_lag)) {
@@ -334,7 +338,7 @@ void MsdStatistic::merge(const Statistic& other) {
   require_same("fit_from", format_number(o.settings_.fit_from), format_number(settings_.fit_from));
   require_same("drift", o.settings_.remove_drift ? "removed" : "kept", settings_.remove_drift ? "removed" : "kept");
   require_same("dimension", std::to_string(o.dim_), std::to_string(dim_));
-  require_same("dt", format_number(o.dt_), format_number(dt_));
+  spacing_.require_same(o.spacing_);
   flow_.merge(o.flow_, "affine_shear_rate");
   merge_part(o);
   take_pending();

@@ -34,6 +34,7 @@ void VacfStatistic::reset() {
   pairs_.assign(n, 0);
   origins_.assign(n, 0);
   sums_.assign(settings_.columns.size(), std::vector<double>(n, 0.0));
+  nan_.assign(settings_.columns.size(), 0);
   frames_ = 0;
   set_part(std::nullopt);
 }
@@ -48,10 +49,12 @@ void VacfStatistic::add(const Frame& frame) {
     if (!frame.has(c)) throw Error("no column '" + c + "'");
   }
   const auto id = frame.integer("id");
+  // A time between frames given wins over the frames' own (whose text may be too short for them).
   double t = frame.time;
-  if (std::isnan(t)) {
-    if (!settings_.dt) throw Error("the frame carries no time: give the time between frames (--dt)");
+  if (settings_.dt) {
     t = static_cast<double>(frames_) * *settings_.dt;
+  } else if (std::isnan(t)) {
+    throw Error("the frame carries no time: give the time between frames (--dt)");
   }
   const std::int64_t k = frames_;
   if (k == 0) {
@@ -60,9 +63,10 @@ void VacfStatistic::add(const Frame& frame) {
       if (!index_.emplace(ids_[i], i).second) throw Error("id " + std::to_string(ids_[i]) + " is in the frame twice");
     }
   }
-  check_even_time(k, t, first_time_, dt_);
+  spacing_.add(k, frame.step, t);
   ++frames_;
-  Held now{k, std::vector<std::vector<double>>(settings_.columns.size(), std::vector<double>(ids_.size(), kNaN))};
+  Held now{k, std::vector<std::vector<double>>(settings_.columns.size(), std::vector<double>(ids_.size(), kNaN)),
+           std::vector<char>(ids_.size(), 0)};
   std::vector<double> converted;
   std::size_t common = 0;
   for (std::size_t c = 0; c < settings_.columns.size(); ++c) {
@@ -71,6 +75,7 @@ void VacfStatistic::add(const Frame& frame) {
       const auto it = index_.find(id[j]);
       if (it == index_.end()) continue;
       now.values[c][it->second] = values[j];
+      now.present[it->second] = 1;
       common += c == 0;
     }
   }
@@ -87,11 +92,12 @@ void VacfStatistic::add(const Frame& frame) {
     const std::size_t s = slot(block_of(origin), lag);
     ++origins_[s];
     for (std::size_t i = 0; i < ids_.size(); ++i) {
-      bool both = true;
-      for (std::size_t c = 0; c < settings_.columns.size() && both; ++c) {
-        both = !std::isnan(then.values[c][i]) && !std::isnan(last.values[c][i]);
+      if (!then.present[i] || !last.present[i]) continue;
+      bool numbers = true;
+      for (std::size_t c = 0; c < settings_.columns.size(); ++c) {
+        if (std::isnan(then.values[c][i]) || std::isnan(last.values[c][i])) ++nan_[c], numbers = false;
       }
-      if (!both) continue;
+      if (!numbers) continue;
       ++pairs_[s];
       for (std::size_t c = 0; c < settings_.columns.size(); ++c) sums_[c][s] += then.values[c][i] * last.values[c][i];
     }
@@ -116,7 +122,7 @@ double VacfStatistic::integral(std::size_t column, int block) const {
     return n ? sums_[column][slot(block, lag)] / static_cast<double>(n) : kNaN;
   };
   double s = 0.0;
-  for (std::int64_t lag = 1; lag <= settings_.max_lag; ++lag) s += 0.5 * dt_ * (value(lag - 1) + value(lag));
+  for (std::int64_t lag = 1; lag <= settings_.max_lag; ++lag) s += 0.5 * spacing_.dt() * (value(lag - 1) + value(lag));
   return s;
 }
 
@@ -143,7 +149,8 @@ Table VacfStatistic::table() const {
   set_meta(t, "statistic", std::string(kName));
   write_part(t);
   set_meta(t, "columns", join(settings_.columns));
-  set_meta(t, "dt", dt_);
+  set_meta(t, "dt", spacing_.dt());
+  set_meta(t, "run_steps", spacing_.steps());
   set_meta(t, "max_lag", settings_.max_lag);
   set_meta(t, "run_frames", settings_.run_frames);
   set_meta(t, "blocks", std::int64_t{settings_.blocks});
@@ -152,6 +159,7 @@ Table VacfStatistic::table() const {
     set_meta(t, name + ".integral", integral(c));
     set_meta(t, name + ".integral_error", integral_error(c));
     set_meta(t, name + ".integral_time", integral_time(c));
+    set_meta(t, name + ".nan", nan_[c]);
   }
   auto& lag = t.add_integer("lag");
   auto& tau = t.add_real("tau");
@@ -170,7 +178,7 @@ Table VacfStatistic::table() const {
   }
   for (std::int64_t l = 0; l <= settings_.max_lag; ++l) {
     lag.push_back(l);
-    tau.push_back(static_cast<double>(l) * dt_);
+    tau.push_back(static_cast<double>(l) * spacing_.dt());
     std::int64_t n = 0;
     for (std::size_t c = 0; c < settings_.columns.size(); ++c) {
       corr[c]->push_back(correlation(c, l));
@@ -203,8 +211,17 @@ std::unique_ptr<Statistic> VacfStatistic::from_table(const Table& t) {
   settings.run_frames = static_cast<std::int64_t>(t.meta_number("run_frames"));
   settings.blocks = static_cast<int>(t.meta_number("blocks"));
   auto r = std::make_unique<VacfStatistic>(settings);
-  r->dt_ = t.meta_number("dt");
+  {
+    const auto* steps = t.meta.find("run_steps");
+    r->spacing_.set(t.meta_number("dt"), steps ? *steps : "");
+  }
   if (t.rows() != static_cast<std::size_t>(settings.max_lag + 1)) throw Error("the table's lags are not 0..max_lag");
+  for (std::size_t c = 0; c < settings.columns.size(); ++c) {
+    // (Tables from before NaN pairs were counted say nothing of them.)
+    if (t.meta.has(settings.columns[c] + ".nan")) {
+      r->nan_[c] = static_cast<std::int64_t>(t.meta_number(settings.columns[c] + ".nan"));
+    }
+  }
   for (int b = 0; b < settings.blocks; ++b) {
     const auto pairs = t.integer(block_column("pairs", b)), origins = t.integer(block_column("origins", b));
     for (std::int64_t l = 0; l <= settings.max_lag; ++l) {
@@ -225,12 +242,24 @@ void VacfStatistic::merge(const Statistic& other) {
   require_same("max_lag", std::to_string(o.settings_.max_lag), std::to_string(settings_.max_lag));
   require_same("run_frames", std::to_string(o.settings_.run_frames), std::to_string(settings_.run_frames));
   require_same("blocks", std::to_string(o.settings_.blocks), std::to_string(settings_.blocks));
-  require_same("dt", format_number(o.dt_), format_number(dt_));
+  spacing_.require_same(o.spacing_);
   merge_part(o);
   for (std::size_t s = 0; s < pairs_.size(); ++s) {
     pairs_[s] += o.pairs_[s], origins_[s] += o.origins_[s];
     for (std::size_t c = 0; c < sums_.size(); ++c) sums_[c][s] += o.sums_[c][s];
   }
+  for (std::size_t c = 0; c < nan_.size(); ++c) nan_[c] += o.nan_[c];
+}
+
+std::vector<std::string> VacfStatistic::warnings() const {
+  std::vector<std::string> out;
+  for (std::size_t c = 0; c < nan_.size(); ++c) {
+    if (nan_[c] > 0) {
+      out.push_back(std::to_string(nan_[c]) + " grain pairs left out: a NaN value of " + settings_.columns[c] +
+                    " in a frame of the pair (" + settings_.columns[c] + ".nan)");
+    }
+  }
+  return out;
 }
 
 }  // namespace kin

@@ -47,6 +47,15 @@ struct Shard {
   bool whole() const { return n == 1; }
 };
 
+// Frames a part of a run needs besides its own (kin-strain's references): the `before` frames of
+// the selection before each of the shard's own, or, from a fixed frame (`from`, of the selection),
+// every one from it up to the shard's last. They are read and returned flagged (in_part() false),
+// not recorded in the part: the part's record holds its own frames alone.
+struct ShardContext {
+  std::int64_t before = 0;
+  std::optional<std::int64_t> from;
+};
+
 struct FrameSourceOptions {
   std::vector<std::string> paths{"-"};
   FrameSelection frames;
@@ -56,6 +65,7 @@ struct FrameSourceOptions {
   std::vector<std::string> columns;
   int dim = 0;  // 2 or 3 when the user knows it, 0 from the input
   BoxOverride boxes;
+  ShardContext context;
   // Told, once each, what a user should know of how the input was read (a box made up, ids in
   // file order: warning false; positions in single precision: true). Unset: not told.
   std::function<void(bool warning, const std::string& text)> tell;
@@ -72,8 +82,12 @@ class FrameSource {
   // Reads the next selected frame of the shard into frame; false after the last one. Throws
   // kin::Error for an input without a single frame, and when nothing at all was selected.
   bool next(Frame& frame);
-  // The last frame's index in the stream of all inputs (what the selection counts).
+  // The last frame's index in the stream of all inputs (what the selection counts), and in the
+  // selection (what the shard parts).
   std::int64_t index() const { return index_ - 1; }
+  std::int64_t selected_index() const { return selected_ - 1; }
+  // Whether the last frame is the part's own, or only context (FrameSourceOptions::context).
+  bool in_part() const { return in_part_; }
   // "INPUT: frame K" of the last frame, to put before a message about it.
   std::string where() const;
   // The frames returned so far, by what they hold: a statistic's part. A frame the inputs hold
@@ -84,14 +98,16 @@ class FrameSource {
   const std::string& identity() const;
   std::int64_t file_index() const { return file_index_ - 1; }
   // How many frames the selection holds over all the inputs: a first pass of skips (frames
-  // passed over unparsed). Not for stdin. The same for every shard.
-  std::int64_t count_selected() const;
+  // passed over unparsed). Not for stdin: the error says what the count is for (`what_for`,
+  // "blocks of frames" by default). The same for every shard.
+  std::int64_t count_selected(const std::string& what_for = "blocks of frames") const;
   // The inputs in the order they are read (a numbered series in the order of its numbers,
   // box files left out).
   const std::vector<std::string>& paths() const { return paths_; }
 
  private:
   bool in_shard(std::int64_t selected);
+  bool in_context(std::int64_t selected);
   void tell_notes();
   FrameSourceOptions options_;
   std::vector<std::string> paths_;
@@ -112,6 +128,7 @@ class FrameSource {
   };
   std::unordered_multimap<std::int64_t, Met> met_;  // the frames read so far, by step
   bool said_box_ = false;
+  bool in_part_ = true;
 };
 
 }  // namespace kin::formats

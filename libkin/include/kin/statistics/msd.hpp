@@ -45,7 +45,7 @@ class MsdStatistic final : public Statistic {
 
   const MsdSettings& settings() const { return settings_; }
   int dimension() const { return dim_; }
-  double dt() const { return dt_; }
+  double dt() const { return spacing_.dt(); }
   // <d_a^2>(lag) over every pair (a: 0 x, 1 y, 2 z), lag from 1; and D_a with its error.
   double msd(int axis, std::int64_t lag) const;
   double alpha2(int axis, std::int64_t lag) const;
@@ -90,7 +90,7 @@ class MsdStatistic final : public Statistic {
   mutable std::int64_t taken_ = 0;  // frames whose pairs (as a lag's end) are in sums_
   mutable std::vector<Sums> sums_;  // [block][lag - 1]
   int dim_ = 0;
-  double dt_ = 0.0, first_time_ = 0.0;
+  EvenSpacing spacing_;
   std::int64_t frames_ = 0;
   mutable std::int64_t skipped_ = 0;  // grain pairs without the grain in one frame
 };

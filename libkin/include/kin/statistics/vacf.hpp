@@ -5,7 +5,8 @@
 // integrals from 0 to max_lag by the trapezoid rule: of the unnormalised one (Green-Kubo: the
 // diffusion coefficient of that component, to compare with kin-msd's D) and of C (the
 // integral time), their errors from blocks of origins. Pairs a frame lacks the grain of take no
-// part. Frames evenly spaced in time; parts of the origins (--shard) merge as kin-msd's do.
+// part; a pair with a NaN value in a column takes no part either, and is counted (COL.nan, and a
+// warning). Frames evenly spaced in time; parts of the origins (--shard) merge as kin-msd's do.
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -34,6 +35,7 @@ class VacfStatistic final : public Statistic {
   void reset() override;
   Table table() const override;
   void require_result() const override;
+  std::vector<std::string> warnings() const override;
 
   const VacfSettings& settings() const { return settings_; }
   // <v(0) v(lag)> of a column (by its place in the settings), C(lag), and the integrals.
@@ -55,12 +57,15 @@ class VacfStatistic final : public Statistic {
   struct Held {
     std::int64_t index;
     std::vector<std::vector<double>> values;  // per column, per grain (NaN when absent)
+    std::vector<char> present;                // per grain
   };
   std::deque<Held> window_;
   // Per (block, lag): pairs and origins, and per column the sum of v(0) v(lag).
   std::vector<std::int64_t> pairs_, origins_;
   std::vector<std::vector<double>> sums_;
-  double dt_ = 0.0, first_time_ = 0.0;
+  // Per column, the grain pairs (of this part's origins) left out for a NaN value of it there.
+  std::vector<std::int64_t> nan_;
+  EvenSpacing spacing_;
   std::int64_t frames_ = 0;
 };
 

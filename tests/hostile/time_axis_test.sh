@@ -1,0 +1,147 @@
+#!/usr/bin/env bash
+# The time axis (issue 34, items 1, 5, 7, 8 and kin-msd's messages of 15): shards of kin-strain,
+# missing snapshots and times as text holds them, NaN in kin-vacf, block shards of origins.
+TOOLS=$1
+here=$(cd "$(dirname "$0")" && pwd)
+source "$here/lib.sh"
+"$TOOLS/kin-shear" -q --inertial 0.1 --grains 150 --length 12 --preshear 0.2 --strain 0.6 --every 0.05 --seed 3 -o run.kinf
+"$TOOLS/kin-convert" -q run.kinf run.xyz
+frames=$(grep -c Properties= run.xyz)
+[ "$frames" -ge 10 ] && pass || fail "the run has $frames frames"
+# same_frames A B...: the frames of A are the frames of B... together, byte for byte, by step.
+same_frames() {
+  /usr/bin/python3 - "$@" <<'PY'
+import re, sys
+def frames(path):
+    lines, out, k = open(path).read().split("\n"), {}, 0
+    while k < len(lines) and lines[k]:
+        n = int(lines[k])
+        step = int(re.search(r"Timestep=(-?\d+)", lines[k + 1]).group(1))
+        if step in out:
+            sys.exit(f"{path}: step {step} twice")
+        out[step] = "\n".join(lines[k:k + 2 + n])
+        k += 2 + n
+    return out
+whole, parts = frames(sys.argv[1]), {}
+for p in sys.argv[2:]:
+    for step, text in frames(p).items():
+        if step in parts:
+            sys.exit(f"step {step} in two parts")
+        parts[step] = text
+if sorted(whole) != sorted(parts):
+    sys.exit(f"the whole has steps {sorted(whole)}, the parts {sorted(parts)}")
+bad = [s for s in whole if whole[s] != parts[s]]
+sys.exit(f"{len(bad)} frames differ, the first of step {bad[0]}" if bad else 0)
+PY
+}
+
+# 1. A shard of kin-strain measures each frame against its own reference (it measured the frame
+# two before with --shard 1/2: D2min 0.207 where the run gives 0.066): the shards' frames
+# together are the unsplit output, frame for frame, by stride and by block, with a lag and with a
+# fixed reference.
+for how in "--lag 1" "--lag 3" "--reference 2"; do
+  # shellcheck disable=SC2086
+  "$TOOLS/kin-strain" -q $how run.kinf -o whole.xyz
+  for n in 2 3; do
+    for by in stride block; do
+      parts=()
+      for k in $(seq 1 $n); do
+        # shellcheck disable=SC2086
+        "$TOOLS/kin-strain" -q $how --shard "$k/$n" --shard-by $by run.kinf -o "part$k.xyz"
+        parts+=("part$k.xyz")
+      done
+      same_frames whole.xyz "${parts[@]}" && pass || fail "kin-strain $how, $n shards by $by: not the unsplit frames"
+    done
+  done
+done
+
+# 8. kin-msd --shard-by block takes a block of the origins (it took a stride's): its part record
+# holds consecutive origins, and the parts merge into the whole run's table.
+msd() { "$TOOLS/kin-msd" -q --max-lag 3 "$@" run.xyz; }
+msd > m.tsv
+msd --shard 1/2 --shard-by block > b1.tsv
+msd --shard 2/2 --shard-by block > b2.tsv
+half=$(( (frames - 1) / 2 ))
+grep -q "^# part=[0-9]*:[0-9]*:[0-9]* " b1.tsv && [ "$(grep -c '|' b1.tsv)" = 0 ] && pass ||
+  fail "a block shard's origins are not one run: $(grep '^# part=' b1.tsv | cut -c1-80)"
+first_stride=$(grep '^# part=' b1.tsv | sed 's/^# part=[0-9-]*:[0-9-]*:\([0-9]*\) .*/\1/')
+all_stride=$(grep '^# part=' m.tsv | sed 's/^# part=[0-9-]*:[0-9-]*:\([0-9]*\) .*/\1/')
+[ "$first_stride" = "$all_stride" ] && pass || fail "block shard 1/2 steps by $first_stride, the run by $all_stride"
+"$TOOLS/kin-merge" b1.tsv b2.tsv > merged.tsv
+/usr/bin/python3 "$here/../tools/same_table.py" m.tsv merged.tsv && pass || fail "block shards of kin-msd do not merge into the run"
+"$TOOLS/kin-vacf" -q --max-lag 3 -c vx,vy --shard 1/2 --shard-by block run.xyz > v1.tsv
+"$TOOLS/kin-vacf" -q --max-lag 3 -c vx,vy --shard 2/2 --shard-by block run.xyz > v2.tsv
+"$TOOLS/kin-vacf" -q --max-lag 3 -c vx,vy run.xyz > v.tsv
+"$TOOLS/kin-merge" v1.tsv v2.tsv > vmerged.tsv
+/usr/bin/python3 "$here/../tools/same_table.py" v.tsv vmerged.tsv && pass || fail "block shards of kin-vacf do not merge into the run"
+
+# 15. kin-msd's messages: more blocks than the run has origins is refused (1000 blocks of 19
+# origins were recorded); parts split by --frames are of other frames, said so (not "dt differs");
+# on stdin, what is counted first says why.
+expect_status 2 "$TOOLS/kin-msd" --blocks 1000 run.xyz
+expect_stderr "kin-msd: error: blocks: 1000 blocks of origins, but the run of $frames frames has $((frames - 1)) origins"
+"$TOOLS/kin-msd" -q --max-lag 2 --frames 0:6 run.xyz > f1.tsv
+"$TOOLS/kin-msd" -q --max-lag 2 --frames 6:12 run.xyz > f2.tsv
+expect_status 1 "$TOOLS/kin-merge" f1.tsv f2.tsv
+expect_stderr_has "f2.tsv: it is of other frames (steps "
+expect_stderr_has "parts of one run split its origins (shard), each reading every frame"
+expect_status 1 bash -c "cat run.xyz | '$TOOLS/kin-msd' -q --max-lag 2"
+expect_stderr "kin-msd: error: stdin: the run's frames (its longest lag and blocks of origins) are counted first: give files, not stdin"
+
+# 5. Missing snapshots: kin-msd --dt 1 over dump1000 dump2000 dump4000 took the gap for a lag.
+for k in 0 1 2; do
+  step=$((1000 * (1 << k)))
+  "$TOOLS/kin-convert" -q --frames $k s.dump - --to lammps | awk -v s=$step 'p { $0 = s; p = 0 } /^ITEM: TIMESTEP/ { p = 1 } { print }' > "dump.$step.txt"
+done
+expect_status 1 "$TOOLS/kin-msd" --dt 1 --gdot 0.1 --max-lag 1 dump.1000.txt dump.2000.txt dump.4000.txt
+expect_stderr_has "the frames are not evenly spaced in steps"
+# Times 100 + k/3 written to 10 digits are even; and a --dt given wins over the frames' times.
+/usr/bin/python3 - run.xyz thirds.xyz <<'PY'
+import re, sys
+lines, out, k, j = open(sys.argv[1]).read().split("\n"), [], 0, 0
+while k < len(lines) and lines[k]:
+    n = int(lines[k])
+    out.append(lines[k])
+    out.append(re.sub(r"Time=\S+", "Time=%.10g" % (100 + j / 3), lines[k + 1]))
+    out += lines[k + 2:k + 2 + n]
+    k, j = k + 2 + n, j + 1
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PY
+expect_status 0 "$TOOLS/kin-msd" -q --max-lag 2 thirds.xyz
+/usr/bin/python3 - thirds.xyz uneven.xyz <<'PY'
+import sys
+text = open(sys.argv[1]).read().replace("Time=100.6666667", "Time=100.7")
+open(sys.argv[2], "w").write(text)
+PY
+expect_status 1 "$TOOLS/kin-msd" -q --max-lag 2 uneven.xyz
+expect_stderr_has "the frames are not evenly spaced in time: frame 2 is at 100.7"
+expect_status 0 "$TOOLS/kin-msd" --max-lag 2 --dt 0.5 uneven.xyz
+expect_stderr_has "the frames' times are not used: they are spaced by the time between frames given"
+grep -qx '# dt=0.5' "$work/out" && pass || fail "--dt did not win: $(grep '^# dt=' "$work/out")"
+
+# 7. kin-vacf counts the pairs a NaN leaves out (it dropped them silently).
+/usr/bin/python3 - run.xyz nanv.xyz <<'PY'
+import re, sys
+lines, out, k = open(sys.argv[1]).read().split("\n"), [], 0
+while k < len(lines) and lines[k]:
+    n = int(lines[k])
+    names = re.search(r"Properties=(\S+)", lines[k + 1]).group(1).split(":")
+    at, cols = 0, {}
+    for j in range(0, len(names), 3):
+        cols[names[j]] = at
+        at += int(names[j + 2])
+    out += lines[k:k + 2]
+    for i, row in enumerate(lines[k + 2:k + 2 + n]):
+        f = row.split()
+        if i == 5 and k == 0:
+            f[cols["velo"]] = "nan"  # grain 6's vx in the first frame
+        out.append(" ".join(f))
+    k += 2 + n
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PY
+expect_status 0 "$TOOLS/kin-vacf" --max-lag 3 -c vx,vy nanv.xyz
+grep -qx '# vx.nan=4' "$work/out" && grep -qx '# vy.nan=0' "$work/out" && pass ||
+  fail "kin-vacf's NaN pairs: $(grep '\.nan=' "$work/out")"
+expect_stderr_has "4 grain pairs left out: a NaN value of vx in a frame of the pair (vx.nan)"
+
+finish
