@@ -11,10 +11,10 @@
 #include "common/statistic_options.hpp"
 #include "common/statistics.hpp"
 #include "kin/defaults.hpp"
-#include "kin/partition.hpp"
 #include "kin/formats/output_check.hpp"
 #include "kin/formats/output_stage.hpp"
 #include "kin/pairs.hpp"
+#include "kin/partition.hpp"
 
 namespace {
 
@@ -226,7 +226,7 @@ int main(int argc, char** argv) {
           } else {
             s.add(frame);
           }
-          if (r.per_block) r.parts[k].add(frame);
+          if (r.per_block) r.parts[k].add(frame, source.anchor());
           if (!first) continue;
           if (const auto* rev_statistic = dynamic_cast<const kin::RevStatistic*>(&s);
               rev_statistic && !rev_statistic->widths_cut().empty()) {

@@ -39,13 +39,12 @@ class ExtXyzReader : public Reader {
     std::int64_t n = 0;
     if (!read_count(n)) return false;
     frame.clear();
-    // A file without Timestep= (ASE writes none) numbers its frames as VTK and MercuryDPM files
-    // are: each frame is then told apart from the others by its step (kin/part.hpp).
-    frame.step = index_++;
     const std::string comment(in_->expect("the comment line of an extended XYZ frame"));
     std::vector<Property> props;
     bool has_lattice = false;
-    read_comment(comment, frame, props, has_lattice);
+    bool has_step = false;
+    read_comment(comment, frame, props, has_lattice, has_step);
+    if (!has_step) mark_stepless();  // (ASE writes no Timestep=)
 
     const std::int64_t first_row_line = in_->line_number() + 1;
     read_rows(*in_, static_cast<std::size_t>(n), slots_for(props), frame,
@@ -96,7 +95,6 @@ class ExtXyzReader : public Reader {
     std::int64_t n = 0;
     if (!read_count(n)) return false;
     in_->skip_lines(n + 1, "the rest of an extended XYZ frame");
-    ++index_;
     return true;
   }
 
@@ -129,7 +127,8 @@ class ExtXyzReader : public Reader {
     return out;
   }
 
-  void read_comment(const std::string& comment, Frame& frame, std::vector<Property>& props, bool& has_lattice) {
+  void read_comment(const std::string& comment, Frame& frame, std::vector<Property>& props, bool& has_lattice,
+                    bool& has_step) {
     std::string error;
     const auto kv = parse_key_values(comment, &error);
     if (!kv) in_->fail(error);
@@ -159,6 +158,7 @@ class ExtXyzReader : public Reader {
         const auto v = parse_int(value);
         if (!v) in_->fail("Timestep: '" + value + "' is not an integer");
         frame.step = *v;
+        has_step = true;
       } else if (key == "dimension") {
         if (value != "2" && value != "3") in_->fail("dimension must be 2 or 3, found '" + printable(value) + "'");
         frame.dim = value == "2" ? 2 : 3;
@@ -254,9 +254,8 @@ class ExtXyzReader : public Reader {
 
  private:
   std::unique_ptr<LineReader> in_;
-  std::int64_t index_ = 0;  // of the next frame in the file
-  int said_dim_ = 0;        // the dimension= of the frame being read, 0 when it has none
-  int decided_dim_ = 0;     // for frames without dimension=: by the first of them
+  int said_dim_ = 0;     // the dimension= of the frame being read, 0 when it has none
+  int decided_dim_ = 0;  // for frames without dimension=: by the first of them
   std::vector<std::string> notes_;
 };
 

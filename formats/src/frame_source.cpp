@@ -90,29 +90,28 @@ bool FrameSource::next(Frame& frame) {
     const bool selected = frames.wanted(index_);
     const bool own = selected && in_shard(selected_);
     if (!selected || (!own && !in_context(selected_))) {
-      got = reader_->skip();
+      if (index_ == 0) {
+        // (The inputs' first frame, parsed to witness it: parts of one run share it.)
+        Frame first;
+        got = read_prepared(first);
+        if (got) anchor_ = FrameWitness::of(first);
+      } else {
+        got = reader_->skip();
+      }
       selected_ += got && selected;
     } else {
-      try {
-        got = reader_->next(frame);
-      } catch (const std::bad_alloc&) {
-        throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": out of memory reading it");
-      }
+      got = read_prepared(frame);
       if (got) {
-        std::string boxed;
         try {
-          boxed = options_.boxes.apply(frame);
-          dimension_.check(frame);
-          // (A box the user gave must hold the file's positions: they are not wrapped into it.)
-          if (reader_->format() != Format::Table) place_in_box(frame, options_.boxes.gives_own_box());
           refuse_met_twice(frame);
         } catch (const Error& e) {
           throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": " + e.what());
         }
+        if (index_ == 0) anchor_ = FrameWitness::of(frame);
         in_part_ = own;
-        if (own) part_.add(frame);
-        if (!boxed.empty() && !said_box_ && options_.tell) options_.tell(false, "box: " + boxed);
-        said_box_ = said_box_ || !boxed.empty();
+        if (own) part_.add(frame, anchor());
+        if (!boxed_.empty() && !said_box_ && options_.tell) options_.tell(false, "box: " + boxed_);
+        said_box_ = said_box_ || !boxed_.empty();
         ++index_, ++file_index_, ++selected_;
         used_ += own;
         tell_notes();
@@ -138,6 +137,28 @@ bool FrameSource::next(Frame& frame) {
     throw Error(what + ": no frames" + (frames.narrows() ? " selected" : ""));
   }
   return false;
+}
+
+// The reader's next frame as every frame is given: in the box the user gave, of the run's one
+// dimension, its positions in the box.
+bool FrameSource::read_prepared(Frame& frame) {
+  bool got = false;
+  try {
+    got = reader_->next(frame);
+  } catch (const std::bad_alloc&) {
+    throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": out of memory reading it");
+  }
+  if (!got) return false;
+  if (reader_->stepless()) frame.step = index_;  // (numbered over all the inputs, as one stream)
+  try {
+    boxed_ = options_.boxes.apply(frame);
+    dimension_.check(frame);
+    // (A box the user gave must hold the file's positions: they are not wrapped into it.)
+    if (reader_->format() != Format::Table) place_in_box(frame, options_.boxes.gives_own_box());
+  } catch (const Error& e) {
+    throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": " + e.what());
+  }
+  return true;
 }
 
 // A frame the inputs hold twice (a glob naming dump*.txt beside dump*.vtp of the same steps, a

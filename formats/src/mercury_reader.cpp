@@ -198,7 +198,7 @@ class MercuryReader : public Reader {
     frame.clear();
     frame.dim = dim_;
     frame.time = h[1];
-    frame.step = frames_;
+    mark_stepless();  // (a .data frame holds its time, not its step)
     set_box(frame.box, h, in_->line_number());
 
     const int columns = three ? 14 : 8;

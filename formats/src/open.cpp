@@ -210,8 +210,10 @@ bool Reader::keeps(std::string_view column) const {
 
 bool Reader::next(Frame& frame) {
   const std::int64_t index = frames_;
+  stepless_ = false;
   if (!read_next(frame)) return false;
   ++frames_;
+  if (stepless_) frame.step = index;
   try {
     check_frame_header(frame);
     if (format() != Format::Table) check_positions(frame);  // (a table's rows are not grains)

@@ -226,8 +226,13 @@ class VtkReader : public Reader {
     pbc_ = periodic_flags(frame.meta.find("pbc"), e.path);
     for (const char* key : {"TimeValue", "step", "dimension", "shear_rate", "pbc"}) frame.meta.erase(key);
     frame.time = !std::isnan(e.time) ? e.time : time.value_or(std::nan(""));
-    frame.step =
-        step ? static_cast<std::int64_t>(*step) : step_of_name(e.path).value_or(static_cast<std::int64_t>(index_));
+    if (step) {
+      frame.step = static_cast<std::int64_t>(*step);
+    } else if (const auto named = step_of_name(e.path)) {
+      frame.step = *named;
+    } else {
+      mark_stepless();
+    }
     said_dim_ = dim ? static_cast<int>(*dim) : 0;
     finish(frame, e.path);
     if (rate) frame.box.set_shear(*rate);

@@ -15,8 +15,11 @@ namespace kin {
 
 namespace {
 
-constexpr std::size_t kWitnessGrains = 3;
-constexpr std::size_t kRoundest = 3;
+constexpr std::size_t kWitnessGrains = 4;
+constexpr std::size_t kSampled = 4;
+
+// Products of two strides need more than 64 bits.
+__extension__ using Wide = __int128;
 
 // splitmix64's finaliser: the ids' hash is the sum of their mixes, so the rows' order is no matter.
 std::uint64_t mix(std::uint64_t x) {
@@ -31,8 +34,9 @@ bool close(double a, double b) {
   return std::abs(a - b) <= 1e-6 * std::max(std::abs(a), std::abs(b));
 }
 
-// How round a step is: its trailing zero bits (0 is the roundest).
-int roundness(std::int64_t step) { return step == 0 ? 64 : std::countr_zero(static_cast<std::uint64_t>(step)); }
+// Which steps a run witnesses besides its first: the lowest of a hash of the step, a sample two
+// runs over overlapping steps share with a chance that grows with their overlap (min-hash).
+std::uint64_t sample_key(std::int64_t step) { return mix(static_cast<std::uint64_t>(step) ^ 0x5bd1e995ull); }
 
 // The smallest common term of two arithmetic progressions (first, last, stride > 0), if any.
 std::optional<std::int64_t> first_common(std::int64_t a0, std::int64_t a1, std::int64_t da, std::int64_t b0,
@@ -41,19 +45,19 @@ std::optional<std::int64_t> first_common(std::int64_t a0, std::int64_t a1, std::
   if (lo > hi) return std::nullopt;
   // a0 + i da = b0 + j db: solvable when gcd(da, db) divides b0 - a0 (extended Euclid for i).
   const std::int64_t g = std::gcd(da, db);
-  const __int128 diff = static_cast<__int128>(b0) - a0;
+  const Wide diff = static_cast<Wide>(b0) - a0;
   if (diff % g != 0) return std::nullopt;
-  __int128 old_r = da, r = db, old_s = 1, s = 0;
+  Wide old_r = da, r = db, old_s = 1, s = 0;
   while (r != 0) {
-    const __int128 q = old_r / r;
+    const Wide q = old_r / r;
     std::tie(old_r, r) = std::pair{r, old_r - q * r};
     std::tie(old_s, s) = std::pair{s, old_s - q * s};
   }
-  const __int128 period = static_cast<__int128>(da / g) * db;  // lcm
-  const __int128 m = db / g;
-  __int128 i = (old_s * (diff / g)) % m;
+  const Wide period = static_cast<Wide>(da / g) * db;  // lcm
+  const Wide m = db / g;
+  Wide i = (old_s * (diff / g)) % m;
   if (i < 0) i += m;
-  __int128 x = a0 + i * da;  // a common term; the first at or above lo:
+  Wide x = a0 + i * da;  // a common term; the first at or above lo:
   if (x < lo) x += ((lo - x + period - 1) / period) * period;
   if (x > lo) x -= ((x - lo) / period) * period;
   if (x < lo) x += period;
@@ -76,10 +80,11 @@ std::string short_number(double v) {
 }
 
 std::string witness_text(const FrameWitness& w) {
-  std::string out = "[" + std::to_string(w.step) + " t=" + short_number(w.time) + " n=" + std::to_string(w.count) +
-                    " ids=" + hex(w.ids) + " r=";
-  for (std::size_t k = 0; k < w.values.size(); ++k) out += (k ? "/" : "") + short_number(w.values[k]);
-  return out + "]";
+  std::string out = "[";
+  out.append(std::to_string(w.step)).append(" t=").append(short_number(w.time));
+  out.append(" n=").append(std::to_string(w.count)).append(" ids=").append(hex(w.ids)).append(" r=");
+  for (std::size_t k = 0; k < w.values.size(); ++k) out.append(k ? "/" : "").append(short_number(w.values[k]));
+  return out.append("]");
 }
 
 std::string describe_steps(std::int64_t first, std::int64_t last) {
@@ -100,12 +105,16 @@ FrameWitness FrameWitness::of(const Frame& frame) {
     const auto id = frame.integer("id");
     for (const auto v : id) w.ids += mix(static_cast<std::uint64_t>(v));
     w.ids |= 1;  // (never 0, which says "no ids")
-    // The grains of the smallest ids, whatever the rows' order.
+    // The grains whose ids hash lowest, whatever the rows' order (not the smallest ids: a rough
+    // wall of fixed grains is often numbered first, and sits alike in every replica).
     rows.resize(n);
     std::iota(rows.begin(), rows.end(), std::size_t{0});
     const std::size_t keep = std::min(kWitnessGrains, n);
+    const auto key = [&](std::size_t r) {
+      return std::pair{mix(static_cast<std::uint64_t>(id[r]) ^ 0xa5a5ull), id[r]};
+    };
     std::partial_sort(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(keep), rows.end(),
-                      [&](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+                      [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
     rows.resize(keep);
   } else {
     for (std::size_t k = 0; k < std::min(kWitnessGrains, n); ++k) rows.push_back(k);
@@ -131,33 +140,51 @@ FrameWitness FrameWitness::of(const Frame& frame) {
 
 bool FrameWitness::same_frame(const FrameWitness& o) const {
   if (step != o.step || count != o.count || ids != o.ids || values.size() != o.values.size()) return false;
-  if (!close(time, o.time)) return false;
+  // (A copy without times, a LAMMPS dump without dump_modify time, is the frame all the same.)
+  if (!std::isnan(time) && !std::isnan(o.time) && !close(time, o.time)) return false;
   for (std::size_t k = 0; k < values.size(); ++k) {
     if (!close(values[k], o.values[k])) return false;
   }
   return true;
 }
 
-void PartRecord::add(const Frame& frame) { add(FrameWitness::of(frame)); }
+void PartRecord::add(const Frame& frame, const FrameWitness* anchor) { add(FrameWitness::of(frame), anchor); }
 
-void PartRecord::add(const FrameWitness& w) {
-  if (!runs_.empty()) {
+namespace {
+
+bool same_anchor(const std::optional<FrameWitness>& a, const FrameWitness* b) {
+  if (!a || !b) return !a && !b;
+  return a->step == b->step && a->same_frame(*b);
+}
+
+}  // namespace
+
+void PartRecord::add(const FrameWitness& w, const FrameWitness* anchor) {
+  if (!runs_.empty() && same_anchor(runs_.back().anchor, anchor)) {
     Run& r = runs_.back();
-    const bool one = r.first == r.last;
-    if (w.step > r.last && (one || w.step - r.last == r.stride)) {
+    const bool one = r.first == r.last && r.stride != 0;
+    if (w.step == r.first && (one || r.stride == 0)) {
+      // Frames that do not advance in step (made without one): one step repeated.
+      r.stride = 0;
+      ++r.repeats;
+      if (r.witnesses.size() < 1 + kSampled) r.witnesses.push_back(w);
+      return;
+    }
+    if (r.stride != 0 && w.step > r.last && (one || w.step - r.last == r.stride)) {
       if (one) r.stride = w.step - r.first;
       r.last = w.step;
-      // The roundest steps after the first frame's (the earliest of equally round ones), roundest
-      // first: a merge meets another part's at one likely.
+      // The sampled steps after the first frame's, lowest key first.
       auto& kept = r.witnesses;
       kept.push_back(w);
       std::stable_sort(kept.begin() + 1, kept.end(),
-                       [](const auto& a, const auto& b) { return roundness(a.step) > roundness(b.step); });
-      if (kept.size() > 1 + kRoundest) kept.pop_back();
+                       [](const auto& a, const auto& b) { return sample_key(a.step) < sample_key(b.step); });
+      if (kept.size() > 1 + kSampled) kept.pop_back();
       return;
     }
   }
-  runs_.push_back(Run{w.step, w.step, 1, {w}});
+  Run r{w.step, w.step, 1, 1, {w}, std::nullopt};
+  if (anchor) r.anchor = *anchor;
+  runs_.push_back(std::move(r));
 }
 
 std::int64_t PartRecord::frames() const {
@@ -167,29 +194,47 @@ std::int64_t PartRecord::frames() const {
 }
 
 std::string PartRecord::overlap(const Run& a, const Run& b) {
-  const auto common = first_common(a.first, a.last, a.stride, b.first, b.last, b.stride);
+  // (A step repeated is a progression of one term, for the intersection.)
+  const auto common = first_common(a.first, a.last, std::max<std::int64_t>(a.stride, 1), b.first, b.last,
+                                   std::max<std::int64_t>(b.stride, 1));
   if (!common) return "";
+  std::vector<const FrameWitness*> mine, theirs;
+  for (const auto& w : a.witnesses) mine.push_back(&w);
+  for (const auto& w : b.witnesses) theirs.push_back(&w);
+  // (A step repeated names no one frame: anchors of such runs, frames of the inputs the parts
+  // may not hold, say nothing of them.)
+  const bool stepped = a.stride != 0 && b.stride != 0;
+  if (a.anchor && stepped) mine.push_back(&*a.anchor);
+  if (b.anchor && stepped) theirs.push_back(&*b.anchor);
   // Of the same grains? Their witnesses' counts and ids say (a run's frames may differ in count).
-  const FrameWitness &wa = a.witnesses.front(), &wb = b.witnesses.front();
-  if (wa.count != wb.count || wa.ids != wb.ids) {
-    bool other_grains = true;
-    for (const auto& x : a.witnesses) {
-      for (const auto& y : b.witnesses) other_grains = other_grains && (x.count != y.count || x.ids != y.ids);
+  // A frame of a step of both that differs says other runs, even where another agrees (replicas
+  // from one packing share their first frame).
+  bool same_grains = false, differ = false;
+  const FrameWitness* matched = nullptr;
+  for (const auto* x : mine) {
+    for (const auto* y : theirs) {
+      if (x->count != y->count || x->ids != y->ids) continue;
+      same_grains = true;
+      if (x->step != y->step) continue;
+      if (!x->same_frame(*y)) {
+        differ = differ || stepped;
+      } else if (matched == nullptr) {
+        matched = x;
+      }
     }
-    if (other_grains) return "";
   }
-  for (const auto& x : a.witnesses) {
-    for (const auto& y : b.witnesses) {
-      if (x.step != y.step) continue;
-      if (!x.same_frame(y)) return "";  // a frame of both steps that differs: another run (a replica)
-      return "it holds the frame of step " + std::to_string(x.step) + " (" + std::to_string(x.count) +
-             " grains, the same ids and positions) that another part holds already (of " +
-             describe_steps(a.first, a.last) + " here, " + describe_steps(b.first, b.last) + " there)";
-    }
+  if (differ) return "";
+  if (matched != nullptr) {
+    return "it holds the frame of step " + std::to_string(matched->step) + " (" + std::to_string(matched->count) +
+           " grains, the same ids and positions) that another part holds already (of " +
+           describe_steps(a.first, a.last) + " here, " + describe_steps(b.first, b.last) + " there)";
   }
+  // Frames of one step repeated (made without steps) that no witness matches are taken as other
+  // frames: nothing orders them.
+  if (!same_grains || a.stride == 0 || b.stride == 0) return "";
   return "it holds frames of " + describe_steps(a.first, a.last) + " and another part of " +
          describe_steps(b.first, b.last) + " (both from step " + std::to_string(*common) + ", " +
-         std::to_string(wa.count) +
+         std::to_string(a.witnesses.front().count) +
          " grains, the same ids), and no step of both is witnessed to tell two runs apart: refused rather than "
          "counted twice (parts of two runs merge when they hold a frame of the same step)";
 }
@@ -208,8 +253,11 @@ std::string PartRecord::to_text() const {
   std::string out;
   for (const Run& r : runs_) {
     if (!out.empty()) out += " | ";
-    out += std::to_string(r.first) + ":" + std::to_string(r.last) + ":" + std::to_string(r.stride);
-    for (const auto& w : r.witnesses) out += " " + witness_text(w);
+    out.append(std::to_string(r.first)).append(":").append(std::to_string(r.last));
+    out.append(":").append(std::to_string(r.stride));
+    if (r.stride == 0) out.append("*").append(std::to_string(r.repeats));
+    for (const auto& w : r.witnesses) out.append(" ").append(witness_text(w));
+    if (r.anchor) out.append(" anchor ").append(witness_text(*r.anchor));
   }
   return out;
 }
@@ -223,6 +271,12 @@ class RecordText {
   bool done() {
     skip_spaces();
     return at_ == text_.size();
+  }
+  bool take_word(std::string_view word) {
+    skip_spaces();
+    if (text_.compare(at_, word.size(), word) != 0) return false;
+    at_ += word.size();
+    return true;
   }
   bool take(char c) {
     skip_spaces();
@@ -260,8 +314,9 @@ class RecordText {
     return *v;
   }
   [[noreturn]] void fail() const {
-    throw Error("part record: cannot read it at '" + printable(text_.substr(at_, 40)) +
-                "' (expected FIRST:LAST:STRIDE [STEP t=TIME n=COUNT ids=HEX r=V/V/...] ... | ...)");
+    throw Error(
+        "part record: cannot read it at '" + printable(text_.substr(at_, 40)) +
+        "' (expected FIRST:LAST:STRIDE[*FRAMES] [STEP t=TIME n=COUNT ids=HEX r=V/V/...] ... [anchor ...] | ...)");
   }
 
  private:
@@ -271,6 +326,29 @@ class RecordText {
   const std::string& text_;
   std::size_t at_ = 0;
 };
+
+// A witness's text after its '['.
+FrameWitness read_witness(RecordText& in) {
+  FrameWitness w;
+  w.step = in.integer("]");
+  in.expect("t=");
+  w.time = in.real("]");
+  in.expect("n=");
+  w.count = in.integer("]");
+  in.expect("ids=");
+  const std::string ids = in.token("]");
+  const auto is_hex = [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); };
+  if (w.count < 0 || ids.size() != 16 || !std::all_of(ids.begin(), ids.end(), is_hex)) in.fail();
+  w.ids = std::strtoull(ids.c_str(), nullptr, 16);
+  in.expect("r=");
+  if (!in.take(']')) {
+    do {
+      w.values.push_back(in.real("/]"));
+    } while (in.take('/'));
+    in.expect(']');
+  }
+  return w;
+}
 
 }  // namespace
 
@@ -284,29 +362,23 @@ PartRecord PartRecord::from_text(const std::string& text) {
     in.expect(':');
     r.last = in.integer(":");
     in.expect(':');
-    r.stride = in.integer("[|");
-    if (r.last < r.first || r.stride < 1 || (r.last - r.first) % r.stride != 0) in.fail();
+    r.stride = in.integer("[|*");
+    if (r.stride == 0) {
+      in.expect('*');
+      r.repeats = in.integer("[|");
+      if (r.last != r.first || r.repeats < 1) in.fail();
+    } else if (r.last < r.first || r.stride < 1 || (r.last - r.first) % r.stride != 0 ||
+               (r.last - r.first) / r.stride > (std::int64_t{1} << 40)) {
+      in.fail();
+    }
     while (in.take('[')) {
-      FrameWitness w;
-      w.step = in.integer("]");
-      in.expect("t=");
-      w.time = in.real("]");
-      in.expect("n=");
-      w.count = in.integer("]");
-      in.expect("ids=");
-      const std::string ids = in.token("]");
-      char* end = nullptr;
-      w.ids = std::strtoull(ids.c_str(), &end, 16);
-      if (ids.size() != 16 || end != ids.c_str() + 16) in.fail();
-      in.expect("r=");
-      if (!in.take(']')) {
-        do {
-          w.values.push_back(in.real("/]"));
-        } while (in.take('/'));
-        in.expect(']');
-      }
-      if (w.step < r.first || w.step > r.last || (w.step - r.first) % r.stride != 0) in.fail();
+      FrameWitness w = read_witness(in);
+      if (w.step < r.first || w.step > r.last || (r.stride > 0 && (w.step - r.first) % r.stride != 0)) in.fail();
       r.witnesses.push_back(std::move(w));
+    }
+    if (in.take_word("anchor")) {
+      in.expect('[');
+      r.anchor = read_witness(in);
     }
     if (r.witnesses.empty() || r.witnesses.front().step != r.first) in.fail();
     record.runs_.push_back(std::move(r));

@@ -103,9 +103,7 @@ class PyStatistic {
       without_gil([&] { s.add(f.frame); });
       // The part record: which frames it holds, by what they hold (as the tool's table says),
       // whether the frame was read or made in Python.
-      PartRecord part = s.part().value_or(PartRecord{});
-      part.add(f.frame);
-      s.set_part(std::move(part));
+      s.record_frame(f.frame, f.anchor ? &*f.anchor : nullptr);
     });
     empty_ = false;
     if (inputs_.empty()) {

@@ -144,4 +144,16 @@ grep -qx '# vx.nan=4' "$work/out" && grep -qx '# vy.nan=0' "$work/out" && pass |
   fail "kin-vacf's NaN pairs: $(grep '\.nan=' "$work/out")"
 expect_stderr_has "4 grain pairs left out: a NaN value of vx in a frame of the pair (vx.nan)"
 
+# R2. Frames without steps (extended XYZ without Timestep=, as ASE writes it) are numbered over
+# all the inputs, as one stream: a run in two such files is the run in one (each file numbered
+# from 0 gave steps 0, 1, ..., 0, 1, ...: not evenly spaced).
+sed 's/ Timestep=[0-9-]*//' run.xyz > nosteps.xyz
+! grep -q Timestep= nosteps.xyz && pass || fail "Timestep= left in nosteps.xyz"
+"$TOOLS/kin-convert" -q --frames 0:5 nosteps.xyz - --to extxyz | sed 's/ Timestep=[0-9-]*//' > first.xyz
+"$TOOLS/kin-convert" -q --frames 5: nosteps.xyz - --to extxyz | sed 's/ Timestep=[0-9-]*//' > rest.xyz
+"$TOOLS/kin-msd" -q --max-lag 3 nosteps.xyz > one.tsv
+expect_status 0 "$TOOLS/kin-msd" -q --max-lag 3 first.xyz rest.xyz
+/usr/bin/python3 "$here/../tools/same_table.py" one.tsv "$work/out" && pass || fail "a run without steps in two files is not the run in one"
+grep -q "^# part=0:$((frames - 1)):1 " one.tsv && pass || fail "frames without steps are not numbered in order: $(grep '^# part=' one.tsv | cut -c1-60)"
+
 finish

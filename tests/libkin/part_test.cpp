@@ -84,14 +84,13 @@ TEST(PartRecord, ACopyInSinglePrecisionIsTheFrameAReplicaIsNot) {
 
 TEST(PartRecord, RunsOfOtherSeedsOverTheSameStepsMerge) {
   EXPECT_TRUE(merges(record_of(0, 99, 1, 1), record_of(0, 99, 1, 2)));
-  // Selections that start elsewhere still share a witnessed step (the roundest: 64).
+  // Selections that start elsewhere still likely share a witnessed step (of the lowest hash).
   EXPECT_TRUE(merges(record_of(0, 99, 1, 1), record_of(50, 149, 1, 2)));
   EXPECT_FALSE(merges(record_of(0, 99, 1, 1), record_of(50, 149, 1, 1)));
 }
 
 TEST(PartRecord, OverlappingRunsNoWitnessTellsApartAreRefusedNotCountedTwice) {
-  // A long run of odd steps (witnessed at 1, 3, 5, 7: no step is rounder than another) and a short
-  // one inside it: no step of both is witnessed by both.
+  // A long run and a short one inside it: no step of both is witnessed by both.
   const PartRecord long_run = record_of(1, 999, 2, 1);
   PartRecord other;
   other.add(frame_of(301, 1));
@@ -116,9 +115,67 @@ TEST(PartRecord, OtherGrainsAreOtherFrames) {
   EXPECT_TRUE(merges(a, b));
 }
 
+TEST(PartRecord, ReplicasWithTheSameFixedWallNumberedFirstAreOtherFrames) {
+  // Grains 1 to 20 are a wall, placed alike in every replica; the flowing grains differ.
+  const auto with_wall = [](std::uint64_t seed) {
+    Frame f = frame_of(500, seed);
+    for (std::size_t i = 0; i < 20; ++i) f.real("x")[i] = static_cast<double>(i), f.real("y")[i] = 0.0;
+    return f;
+  };
+  EXPECT_FALSE(FrameWitness::of(with_wall(1)).same_frame(FrameWitness::of(with_wall(2))));
+  EXPECT_TRUE(FrameWitness::of(with_wall(1)).same_frame(FrameWitness::of(with_wall(1))));
+}
+
+TEST(PartRecord, AFrameWithoutATimeIsTheFrameWithOne) {
+  Frame f = frame_of(40, 1), timeless = f;
+  timeless.time = std::nan("");
+  EXPECT_TRUE(FrameWitness::of(f).same_frame(FrameWitness::of(timeless)));
+  Frame later = f;
+  later.time += 1.0;
+  EXPECT_FALSE(FrameWitness::of(f).same_frame(FrameWitness::of(later)));
+}
+
+TEST(PartRecord, FramesWithoutStepsAreOneRunOfTheirCount) {
+  PartRecord a, b;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) a.add(frame_of(0, seed)), b.add(frame_of(0, seed + 10));
+  EXPECT_EQ(a.frames(), 5);
+  EXPECT_NE(a.to_text().find("0:0:0*5 "), std::string::npos) << a.to_text();
+  EXPECT_EQ(PartRecord::from_text(a.to_text()), a);
+  EXPECT_FALSE(merges(a, a));
+  EXPECT_TRUE(merges(a, b));
+}
+
+TEST(PartRecord, PartsOfOneRunShareTheirAnchorReplicasDoNot) {
+  // Two parts of one run, over overlapping steps that neither witnesses for the other, are told
+  // to be one run by the first frame of their inputs; a replica's part has its own.
+  const FrameWitness anchor = FrameWitness::of(frame_of(1, 1)), other = FrameWitness::of(frame_of(1, 2));
+  PartRecord long_run, part, replica;
+  for (std::int64_t s = 1; s <= 999; s += 2) long_run.add(frame_of(s, 1), &anchor);
+  for (std::int64_t s = 301; s <= 303; s += 2) part.add(frame_of(s, 1), &anchor), replica.add(frame_of(s, 2), &other);
+  EXPECT_TRUE(merges(long_run, replica));
+  try {
+    PartRecord a = long_run;
+    a.merge(part);
+    FAIL() << "merged";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("holds the frame of step 1"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(PartRecord::from_text(part.to_text()), part);
+}
+
+TEST(PartRecord, ReplicasFromOnePackingShareTheirFirstFrameAndMerge) {
+  const FrameWitness packing = FrameWitness::of(frame_of(0, 1));
+  PartRecord a, b;
+  for (std::int64_t s = 10; s <= 50; s += 10) a.add(frame_of(s, 1), &packing), b.add(frame_of(s, 2), &packing);
+  EXPECT_TRUE(merges(a, b));
+  EXPECT_FALSE(merges(a, a));
+}
+
 TEST(PartRecord, AMalformedRecordIsRefused) {
   for (const char* text : {"0:9", "0:9:1", "0:9:2 [0 t=0 n=1 ids=0000000000000001 r=]", "9:0:1 [9 t=0 n=1 ids=0 r=]",
-                           "0:9:1 [3 t=0 n=1 ids=0000000000000001 r=1/2]"}) {
+                           "0:9:1 [3 t=0 n=1 ids=0000000000000001 r=1/2]", "0:0:0 [0 t=0 n=1 ids=0000000000000001 r=]",
+                           "0:1:0*2 [0 t=0 n=1 ids=0000000000000001 r=]", "0:0:1 [0 t=0 n=-1 ids=0000000000000001 r=]",
+                           "0:0:1 [0 t=0 n=1 ids=1 r=]"}) {
     EXPECT_THROW(PartRecord::from_text(text), Error) << text;
   }
 }

@@ -12,7 +12,7 @@ namespace kin::tools {
 
 struct TimeOptions {
   std::int64_t max_lag = 0;  // 0: half the frames
-  int blocks = 0;  // kin::LagSettings's default
+  int blocks = 0;            // kin::LagSettings's default
   std::optional<double> dt;
 };
 void add_time_options(CLI::App& app, TimeOptions& options);

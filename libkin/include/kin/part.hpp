@@ -6,6 +6,7 @@
 // runs of other seeds over the same steps (their grains are elsewhere).
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,11 +15,12 @@
 namespace kin {
 
 // One frame as its content identifies it: step, time, grain count, a hash of its ids (the same
-// whatever the rows' order; 0 for a frame without ids) and the positions of up to three grains
-// (those of the smallest ids, else the first rows; a frame without positions, a table read as
-// frames, gives its first real columns' first values). Two witnesses are of the same frame when
-// step, count and ids are equal and the time and positions agree to 1e-6 relative: a copy in
-// single precision is the frame, a replica of another seed is not.
+// whatever the rows' order; 0 for a frame without ids) and the positions of four grains (those
+// whose ids hash lowest, so that a wall of fixed grains numbered first is not what is compared;
+// else the first rows; a frame without positions gives its first real columns' first values).
+// Two witnesses are of the same frame when step, count and ids are equal and the time (unless
+// either frame has none) and positions agree to 1e-6 relative: a copy in single precision is
+// the frame, a replica of another seed is not.
 struct FrameWitness {
   std::int64_t step = 0;
   double time = std::numeric_limits<double>::quiet_NaN();
@@ -32,12 +34,15 @@ struct FrameWitness {
 
 class PartRecord {
  public:
-  // A frame taken, in the order the frames come: consecutive frames whose steps advance by the
-  // same stride make one run (a whole trajectory is one), recorded by its steps and the witnesses
-  // of its first frame and of its three roundest steps (the most trailing zero bits), so that two
-  // parts over overlapping steps likely share a witnessed step.
-  void add(const Frame& frame);
-  void add(const FrameWitness& witness);
+  // A frame taken, in the order the frames come, with its run's first frame (its anchor: the
+  // first frame of the inputs it was read from, when known): consecutive frames of one anchor
+  // whose steps advance by the same stride make one run (a whole trajectory is one; frames made
+  // without steps, all of step 0, one run too), recorded by its steps and the witnesses of its
+  // first frame, of the four steps whose hash is lowest (a sample that two parts over
+  // overlapping steps likely share), and of its anchor (which parts of one run, or replicas run
+  // alike, share whatever frames they hold).
+  void add(const Frame& frame, const FrameWitness* anchor = nullptr);
+  void add(const FrameWitness& witness, const FrameWitness* anchor = nullptr);
   // Adds other's runs; throws kin::Error when both hold a frame: a step of both of runs of the
   // same grains (count and ids) whose witnesses at a step of both agree, or where no step of both
   // is witnessed (then they cannot be told apart, and are refused rather than counted twice).
@@ -45,8 +50,9 @@ class PartRecord {
   bool empty() const { return runs_.empty(); }
   std::int64_t frames() const;
 
-  // "FIRST:LAST:STRIDE [STEP t=TIME n=COUNT ids=HEX r=V/V/...] [...] | ..." (runs in order);
-  // "" when empty. from_text throws kin::Error on a malformed record.
+  // "FIRST:LAST:STRIDE[*FRAMES] [STEP t=TIME n=COUNT ids=HEX r=V/V/...] [...] [anchor STEP ...]
+  // | ..." (runs in order; a stride of 0 is one step repeated, FRAMES times); "" when empty.
+  // from_text throws kin::Error on a malformed record.
   std::string to_text() const;
   static PartRecord from_text(const std::string& text);
 
@@ -54,9 +60,11 @@ class PartRecord {
 
  private:
   struct Run {
-    std::int64_t first = 0, last = 0, stride = 1;
-    std::vector<FrameWitness> witnesses;  // the first frame's, then the roundest steps' (up to 3)
-    std::int64_t frames() const { return (last - first) / stride + 1; }
+    std::int64_t first = 0, last = 0, stride = 1;  // stride 0: the step `first` repeated
+    std::int64_t repeats = 1;                      // with stride 0, the frames
+    std::vector<FrameWitness> witnesses;           // the first frame's, then the sampled steps'
+    std::optional<FrameWitness> anchor;
+    std::int64_t frames() const { return stride == 0 ? repeats : (last - first) / stride + 1; }
   };
   // Why runs a (this part's) and b (another's) hold the same frames, or "" when they do not.
   static std::string overlap(const Run& a, const Run& b);

@@ -72,6 +72,11 @@ class Reader {
   virtual const std::vector<std::string>& notes() const;
   virtual const std::vector<std::string>& warnings() const;
   const std::string& name() const { return name_; }
+  // Whether the last frame read had no step of its own (an extended XYZ frame without
+  // Timestep=, a MercuryDPM .data frame, a VTK file with neither a step nor a number in its
+  // name): its step is then its index in the file, and FrameSource numbers such frames over all
+  // its inputs, as they would be numbered read as one stream.
+  bool stepless() const { return stepless_; }
   // What identifies the input's content (its size and a hash of its first bytes), set by
   // open_reader. (Statistics identify frames by what they hold instead: kin/part.hpp.)
   const std::string& identity() const { return identity_; }
@@ -101,6 +106,8 @@ class Reader {
   // What a format implements: next() and skip() without the checks every format shares.
   virtual bool read_next(Frame& frame) = 0;
   virtual bool skip_next() = 0;
+  // Said by read_next of a frame without a step (next() sets it false before each frame).
+  void mark_stepless() { stepless_ = true; }
 
  private:
   std::string name_;
@@ -110,6 +117,7 @@ class Reader {
   int dimension_ = 0;
   std::string compression_;
   std::string identity_ = "unknown";
+  bool stepless_ = false;
 };
 
 class Writer {

@@ -90,9 +90,12 @@ class FrameSource {
   bool in_part() const { return in_part_; }
   // "INPUT: frame K" of the last frame, to put before a message about it.
   std::string where() const;
-  // The frames returned so far, by what they hold: a statistic's part. A frame the inputs hold
+  // The frames returned so far, by what they hold, each with the inputs' first frame (read for
+  // it when the selection or shard has it not): a statistic's part. A frame the inputs hold
   // twice (the same step, grains and positions: a glob over two formats of one run) is an error.
   const PartRecord& part() const { return part_; }
+  // The inputs' first frame, as the part record holds it with each frame (null before it is read).
+  const FrameWitness* anchor() const { return anchor_ ? &*anchor_ : nullptr; }
   // The last frame's input identity and index in that input (for part records of one's own:
   // blocks of the frames).
   const std::string& identity() const;
@@ -109,6 +112,7 @@ class FrameSource {
   bool in_shard(std::int64_t selected);
   bool in_context(std::int64_t selected);
   void tell_notes();
+  bool read_prepared(Frame& frame);
   FrameSourceOptions options_;
   std::vector<std::string> paths_;
   std::vector<std::string> said_;  // the readers' notes told so far
@@ -127,6 +131,8 @@ class FrameSource {
     std::string where;
   };
   std::unordered_multimap<std::int64_t, Met> met_;  // the frames read so far, by step
+  std::string boxed_;                               // how the last frame's box was made, when the user gave one
+  std::optional<FrameWitness> anchor_;              // the inputs' first frame, all parts of the run share
   bool said_box_ = false;
   bool in_part_ = true;
 };
