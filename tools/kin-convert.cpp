@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
         throw CLI::ValidationError("--axes", e.what());
       }
     }
+    input.pass_repeats = true;  // (what a statistic would count twice, a conversion passes on)
     kin::tools::FrameSource source = kin::tools::open_frames(app, input);
     kin::Frame frame;
     if (!source.next(frame)) return 0;

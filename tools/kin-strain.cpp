@@ -74,8 +74,13 @@ int main(int argc, char** argv) {
           // A tilted box with no shear rate is refused: the image across y would stand still.
           kin::tools::resolve_shear_rate(frame, gdot, false, kin::ShearRateUse::Flow);
           if (!strain) {
-            options.cutoff = kin::tools::resolve_cutoff(frame, neighbours);
-            if (verbosity.verbose) kin::tools::info(kin::tools::describe_cutoff(frame, neighbours));
+            options.cutoff = neighbours.cutoff.value_or(0.0);
+            options.diameter = neighbours.diameter.value_or(0.0);
+            if (verbosity.verbose) {
+              kin::tools::info(neighbours.cutoff || neighbours.diameter
+                                   ? kin::tools::describe_cutoff(frame, neighbours)
+                                   : "cutoff 2 d, d the mean diameter of each reference frame");
+            }
             strain.emplace(options, kin::StrainReference{lag, reference}, kin::GrainTracker::Options{dt});
           }
           frames += source.in_part();
@@ -84,11 +89,19 @@ int main(int argc, char** argv) {
           total += *counts;
           return true;
         },
-        [&] {
+        [&]() -> std::string {
+          // A shard holds a part of the run: its frames may all come before their reference,
+          // and then its share of the output is empty (shards written together are the run's).
+          if (!input.shard.whole() && frames > 0) {
+            kin::tools::info("shard " + std::to_string(input.shard.k) + "/" + std::to_string(input.shard.n) + ": " +
+                             "none of its " + std::to_string(frames) + " frames has its reference: none written");
+            return "";
+          }
           return "the input has " + std::to_string(frames) + " frame" + (frames == 1 ? "" : "s") + ": " +
                  (reference ? "--reference " + std::to_string(*reference) + " is not among them"
                             : "--lag " + std::to_string(lag) + " needs more than " + std::to_string(lag));
         });
+    if (!strain) return 0;
     for (const auto& note : strain->notes()) kin::tools::info(note);
     const std::int64_t skipped = reference ? *reference : lag;
     kin::tools::info("grains " + std::to_string(total.grains) + " (" + std::string(kin::to_string(options.convention)) +

@@ -168,10 +168,13 @@ void FrameSource::refuse_met_twice(const Frame& frame) {
   const std::string here = reader_->name() + ": frame " + std::to_string(file_index_);
   const auto [first, last] = met_.equal_range(witness.step);
   for (auto it = first; it != last; ++it) {
-    if (it->second.witness.same_frame(witness)) {
-      throw Error("its frame of step " + std::to_string(witness.step) + " is " + it->second.where +
-                  "'s (the same grains and positions): the inputs hold it twice, and it would count twice");
-    }
+    if (!it->second.witness.same_frame(witness)) continue;
+    const std::string why = "its frame of step " + std::to_string(witness.step) + " is " + it->second.where +
+                            "'s (the same grains and positions): the inputs hold it twice";
+    if (!options_.pass_repeats) throw Error(why + ", and it would count twice");
+    if (!said_repeat_ && options_.tell) options_.tell(true, here + ": " + why + "; passed on (a statistic refuses it)");
+    said_repeat_ = true;
+    return;
   }
   met_.emplace(witness.step, Met{std::move(witness), here});
 }

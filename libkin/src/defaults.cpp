@@ -44,6 +44,10 @@ std::optional<Resolved> asked_rate(const Frame& frame, const ShearRateChoice& ch
   return Resolved{*choice.given, "--gdot " + format_number(*choice.given)};
 }
 
+// A rate given as the frames' is theirs: a --gdot typed from a log (0.1 for a rate stored as
+// 0.1000000000000001) must not make a second flow that differs by round-off.
+bool is_the_frames_rate(double asked, double run) { return std::abs(asked - run) <= 1e-9 * std::abs(run); }
+
 // The frame carries its Lees-Edwards rate: it stays the box's.
 Resolved keep_frames_rate(Frame& frame, const ShearRateChoice& choice, const std::optional<Resolved>& asked) {
   const double run = frame.box.shear_rate;
@@ -51,14 +55,16 @@ Resolved keep_frames_rate(Frame& frame, const ShearRateChoice& choice, const std
   frame.meta.erase(kAffineShearRateKey);
   if (!asked) return {run, frames};
   if (choice.use == ShearRateUse::Images) {
-    if (choice.fit || asked->value != run) {
+    if (choice.fit || !is_the_frames_rate(asked->value, run)) {
       throw Error("the shear rate " + std::string(choice.fit ? "fitted" : "given") + " (" +
                   format_number(asked->value) + ") is not the frames' Lees-Edwards rate (" + format_number(run) +
                   "): here a rate only images the grains across y, and the images are the run's; leave it out");
     }
     return {run, frames};
   }
-  if (asked->value == run) return {run, asked->source + " (the frames' Lees-Edwards rate)"};
+  if (!choice.fit && is_the_frames_rate(asked->value, run)) {
+    return {run, asked->source + " (the frames' Lees-Edwards rate)"};
+  }
   frame.meta.set(std::string(kAffineShearRateKey), asked->value);
   return {asked->value, asked->source + ", the flow subtracted; the images keep the frames' Lees-Edwards rate (" +
                             format_number(run) + ")"};

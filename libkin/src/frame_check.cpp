@@ -129,7 +129,11 @@ std::size_t place_in_box(Frame& frame, bool strict) {
     for (int a = 0; a < frame.dim; ++a) {
       if (s[a] >= 0.0 && s[a] < 1.0) continue;
       const double outside = (s[a] < 0.0 ? -s[a] : s[a] - 1.0) * depth[a];
-      const double tolerance = (with_radius && std::isfinite(radius[k]) ? radius[k] : 0.0) + 1e-9 * depth[a];
+      // A grain overlapping a wall sits past the file's box by up to its radius; where the radius
+      // is not given, a file's own box may still be the walls' (a grain's centre 5% of the box
+      // beyond), a box given is not.
+      const double r_k = with_radius && std::isfinite(radius[k]) ? radius[k] : 0.0;
+      const double tolerance = (strict ? r_k : std::max(r_k, 0.05 * depth[a])) + 1e-9 * depth[a];
       if ((strict || !box.periodic[a]) && outside > tolerance) {
         throw Error(grain_name(frame, k) + " is at " + kAxes[a] + " = " + format_number(r0[a]) + ", outside the " +
                     (strict ? "box given" : "box") + " (" + kAxes[a] + " from " + format_number(box.lo[a]) + " to " +

@@ -17,6 +17,7 @@ namespace {
 
 constexpr std::size_t kWitnessGrains = 4;
 constexpr std::size_t kSampled = 4;
+constexpr std::size_t kTableColumns = 6;
 
 // Products of two strides need more than 64 bits.
 __extension__ using Wide = __int128;
@@ -99,9 +100,11 @@ FrameWitness FrameWitness::of(const Frame& frame) {
   w.step = frame.step;
   w.time = frame.time;
   w.count = static_cast<std::int64_t>(frame.size());
-  const std::size_t n = frame.size();
+  const std::size_t n = frame.size(), keep = std::min(kWitnessGrains, n);
+  const bool grains = frame.has("id") && frame.column("id").type() == ColumnType::Integer;
   std::vector<std::size_t> rows;
-  if (frame.has("id") && frame.column("id").type() == ColumnType::Integer) {
+  std::vector<std::string> columns;
+  if (grains) {
     const auto id = frame.integer("id");
     for (const auto v : id) w.ids += mix(static_cast<std::uint64_t>(v));
     w.ids |= 1;  // (never 0, which says "no ids")
@@ -109,23 +112,25 @@ FrameWitness FrameWitness::of(const Frame& frame) {
     // wall of fixed grains is often numbered first, and sits alike in every replica).
     rows.resize(n);
     std::iota(rows.begin(), rows.end(), std::size_t{0});
-    const std::size_t keep = std::min(kWitnessGrains, n);
     const auto key = [&](std::size_t r) {
       return std::pair{mix(static_cast<std::uint64_t>(id[r]) ^ 0xa5a5ull), id[r]};
     };
     std::partial_sort(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(keep), rows.end(),
                       [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
     rows.resize(keep);
+    if (frame.has("x") && frame.has("y")) {
+      columns = {"x", "y"};
+      if (frame.dim == 3 && frame.has("z")) columns.push_back("z");
+    }
   } else {
-    for (std::size_t k = 0; k < std::min(kWitnessGrains, n); ++k) rows.push_back(k);
+    // Rows that are not grains (a table read as frames): spread over it, and of several real
+    // columns, since tables of one grid share their cells' x and y.
+    for (std::size_t k = 0; k < keep; ++k) rows.push_back(n <= kWitnessGrains ? k : k * (n - 1) / (keep - 1));
   }
-  std::vector<std::string> columns;
-  if (frame.has("x") && frame.has("y")) {
-    columns = {"x", "y"};
-    if (frame.dim == 3 && frame.has("z")) columns.push_back("z");
-  } else {
+  if (columns.empty()) {
+    const std::size_t most = grains ? 3 : kTableColumns;
     for (const Column& c : frame.columns()) {
-      if (c.type() == ColumnType::Real && columns.size() < 3) columns.push_back(c.name);
+      if (c.type() == ColumnType::Real && columns.size() < most) columns.push_back(c.name);
     }
   }
   std::vector<std::span<const double>> values;

@@ -142,7 +142,8 @@ AtomicStrain::AtomicStrain(StrainOptions options, StrainReference reference, Gra
   if (!(options_.min_eigen_ratio >= 0.0 && options_.min_eigen_ratio < 1.0)) {
     throw Error("min_eigen_ratio must be in [0, 1)");
   }
-  if (options_.cutoff < 0.0) throw Error("the neighbour cutoff must be positive");
+  if (!(options_.cutoff >= 0.0 && std::isfinite(options_.cutoff))) throw Error("the neighbour cutoff must be positive");
+  if (!(options_.diameter >= 0.0 && std::isfinite(options_.diameter))) throw Error("the diameter must be positive");
 }
 
 namespace {
@@ -339,6 +340,7 @@ std::optional<StrainCounts> AtomicStrain::add(Frame& frame, std::int64_t index, 
   const Snapshot& ref = from->reference;
   const Snapshot now = snapshot_of(frame, index, from->tracker);
   double cutoff = options_.cutoff;
+  if (cutoff == 0.0 && options_.diameter > 0.0) cutoff = 2.0 * options_.diameter;
   if (cutoff == 0.0) {
     if (!ref.diameter) {
       throw Error(

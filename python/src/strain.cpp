@@ -18,11 +18,7 @@ class PyStrain {
   PyStrain(std::int64_t lag, std::optional<std::int64_t> reference, const std::string& convention,
            std::optional<double> cutoff, std::optional<double> diameter, int min_neighbours, double min_eigen_ratio,
            std::optional<double> dt, const py::object& gdot)
-      : reference_{lag, reference},
-        cutoff_(cutoff),
-        diameter_(diameter),
-        dt_(dt),
-        gdot_(shear_rate_choice(gdot, false)) {
+      : reference_{lag, reference}, dt_(dt), gdot_(shear_rate_choice(gdot, false)) {
     const auto c = parse_strain_convention(convention);
     if (!c) throw UsageError("convention: ovito or lammps");
     if (lag < 1) throw UsageError("lag must be at least 1");
@@ -32,14 +28,16 @@ class PyStrain {
     for (const auto& v : {cutoff, diameter, dt}) {
       if (v && !(*v > 0.0 && std::isfinite(*v))) throw UsageError("cutoff, diameter and dt must be positive numbers");
     }
-    options_ = {.convention = *c, .cutoff = 0.0, .min_neighbours = min_neighbours, .min_eigen_ratio = min_eigen_ratio};
+    options_ = {.convention = *c,
+                .cutoff = cutoff.value_or(0.0),
+                .diameter = diameter.value_or(0.0),
+                .min_neighbours = min_neighbours,
+                .min_eigen_ratio = min_eigen_ratio};
   }
 
   bool add(PyFrame& f) {
     resolve_shear_rate(f.frame, gdot_);
     if (!strain_) {
-      // As kin-strain: the cutoff from the first frame (2 d unless given), then kept.
-      options_.cutoff = resolve_cutoff(f.frame, cutoff_, diameter_).value;
       strain_.emplace(options_, reference_, GrainTracker::Options{dt_});
     }
     const auto counts = without_gil([&] { return strain_->add(f.frame); });
@@ -55,7 +53,7 @@ class PyStrain {
     d["too_few_neighbours"] = total_.too_few_neighbours;
     d["near_singular"] = total_.near_singular;
     d["lost_pairs"] = total_.lost_pairs;
-    d["cutoff"] = options_.cutoff;
+    d["cutoff"] = total_.cutoff;  // (the last frame's: 2 d of each reference unless given)
     return d;
   }
   std::vector<std::string> notes() const { return strain_ ? strain_->notes() : std::vector<std::string>{}; }
@@ -63,7 +61,7 @@ class PyStrain {
  private:
   StrainOptions options_;
   StrainReference reference_;
-  std::optional<double> cutoff_, diameter_, dt_;
+  std::optional<double> dt_;
   ShearRateChoice gdot_;
   std::optional<AtomicStrain> strain_;
   StrainCounts total_;
@@ -78,7 +76,7 @@ min_eigen_ratio=1e-3, dt=None, gdot=None)
 
 kin-strain: each grain's local deformation between a reference frame and this one, for frames
 given in time order to add(frame): the deformation gradient F that maps the vectors to its
-neighbours closer than the cutoff (default 2 d of the first frame) best from then to now
+neighbours closer than the cutoff (default 2 d, d the mean diameter of each reference frame) best from then to now
 (F = W V^-1), the nonaffine residual D2min = sum |d - F d0|^2 (Falk & Langer 1998), the strain E,
 shear_strain and volumetric_strain, as columns D2min shear_strain volumetric_strain, Fxx Fxy Fyx
 Fyy (3D: all nine), Exx Eyy Exy (3D: and Ezz Exz Eyz) and strain_neighbours. The reference is

@@ -99,4 +99,23 @@ expect_one_line
 expect_stderr_has "is at y = 1e+06, outside the box"
 expect_stderr_has "not periodic) by "
 
+# R5. Without radii, a grain just past a file's own non-periodic box (a wall's, its centre 1% of
+# the box beyond) is taken as it is; a box given holds its grains strictly.
+"$TOOLS/kin-convert" -q --frames 0 s.dump d0.dump
+awk '/^ITEM: BOX BOUNDS/ { sub(/pp pp/, "ff ff") } /^ITEM: ATOMS/ { sub(/ radius/, " size") } { print }' d0.dump > walls.dump
+/usr/bin/python3 - walls.dump past.dump <<'PY'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+at = next(k for k, l in enumerate(lines) if l.startswith("ITEM: BOX BOUNDS"))
+xlo, xhi = (float(v) for v in lines[at + 1].split()[:2])
+cols = lines[at + 4].split()[2:]
+f = lines[at + 5].split()
+f[cols.index("x")] = repr(xhi + 0.01 * (xhi - xlo))
+lines[at + 5] = " ".join(f)
+open(sys.argv[2], "w").write("\n".join(lines))
+PY
+grep -q "ITEM: BOX BOUNDS ff ff" past.dump && ! grep -q radius past.dump && pass || fail "the test's dump has no walls or radii"
+expect_status 0 "$TOOLS/kin-convert" -q past.dump past.xyz
+expect_status 0 "$TOOLS/kin-pdf" -q -c vx past.dump
+
 finish

@@ -79,4 +79,13 @@ expect_status 1 "$TOOLS/kin-pdf" -q -c vx 'glob/dump10769.txt' 'glob/dump10769.v
 expect_one_line
 expect_stderr_has "its frame of step 10769 is glob/dump10769.txt: frame 0's (the same grains and positions): the inputs hold it twice"
 
+# R6. A filter passes a frame the inputs hold twice on, said once (the statistic after it refuses
+# it): converting such a glob is how one finds and drops the copy.
+expect_status 0 "$TOOLS/kin-convert" 'glob/dump10769.txt' 'glob/dump10769.vtp' both.xyz
+expect_stderr_has "the inputs hold it twice; passed on (a statistic refuses it)"
+[ "$(grep -c Properties= both.xyz)" = 2 ] && pass || fail "kin-convert did not pass both frames on"
+expect_status 0 "$TOOLS/kin-nonaffine" -q --gdot 0.1 'glob/dump10769.txt' 'glob/dump10769.vtp' -o both_na.xyz
+expect_status 1 "$TOOLS/kin-pdf" -q -c dvx both_na.xyz
+expect_stderr_has "the inputs hold it twice, and it would count twice"
+
 finish

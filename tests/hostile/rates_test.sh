@@ -89,4 +89,12 @@ expect_status 0 "$TOOLS/kin-nonaffine" --gdot 0.1 --frames 0 s.dump
 sed -n 2p "$work/out" | grep -q 'shear_rate=0.1' && ! sed -n 2p "$work/out" | grep -q affine_shear_rate && pass ||
   fail "a rate given for a LAMMPS dump is not the box's: $(sed -n 2p "$work/out" | cut -c1-300)"
 
+# R8. A --gdot that is the frames' rate but for round-off (typed from a log) is the frames': no
+# second flow subtracted, said so, and the frames as without it.
+expect_status 0 "$TOOLS/kin-nonaffine" --gdot 0.1000000000001 s.xyz -o near.kinf
+expect_stderr_has "shear rate: --gdot 0.1000000000001 (the frames' Lees-Edwards rate)"
+"$TOOLS/kin-nonaffine" -q s.xyz -o plain.kinf
+cmp -s near.kinf plain.kinf && pass || fail "--gdot within round-off of the frames' rate changed the frames"
+expect_status 0 "$TOOLS/kin-gradient" --gdot 0.0999999999999 s.xyz
+
 finish

@@ -55,6 +55,44 @@ for how in "--lag 1" "--lag 3" "--reference 2"; do
   done
 done
 
+# S2. The default cutoff is 2 d of each reference frame (it was the first frame the tool read,
+# which for a shard is not the run's): grains that grow 10% a frame, shards equal the run.
+/usr/bin/python3 - run.xyz growing.xyz <<'PY'
+import re, sys
+lines, out, k, j = open(sys.argv[1]).read().split("\n"), [], 0, 0
+while k < len(lines) and lines[k]:
+    n = int(lines[k])
+    names = re.search(r"Properties=(\S+)", lines[k + 1]).group(1).split(":")
+    at, cols = 0, {}
+    for c in range(0, len(names), 3):
+        cols[names[c]] = at
+        at += int(names[c + 2])
+    out += [lines[k], re.sub(r" mean_diameter=\S+", "", lines[k + 1])]
+    for row in lines[k + 2:k + 2 + n]:
+        f = row.split()
+        f[cols["radius"]] = repr(float(f[cols["radius"]]) * (1 + 0.1 * j))
+        out.append(" ".join(f))
+    k, j = k + 2 + n, j + 1
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PY
+"$TOOLS/kin-strain" -q --lag 2 growing.xyz -o whole.xyz
+"$TOOLS/kin-strain" -q --lag 2 --shard 1/2 --shard-by block growing.xyz -o part1.xyz
+"$TOOLS/kin-strain" -q --lag 2 --shard 2/2 --shard-by block growing.xyz -o part2.xyz
+same_frames whole.xyz part1.xyz part2.xyz && pass || fail "kin-strain of growing grains: the shards' cutoff is not the run's"
+
+# R7. A shard whose own frames all come before their reference writes its share, none, and says
+# so (it was an error, failing an array job whose other shards held the run).
+"$TOOLS/kin-strain" -q --lag 4 run.kinf -o whole.xyz
+parts=()
+for k in 1 2 3 4 5; do
+  expect_status 0 "$TOOLS/kin-strain" --lag 4 --shard "$k/5" --shard-by block run.kinf -o "part$k.xyz"
+  parts+=("part$k.xyz")
+done
+[ ! -s part1.xyz ] && pass || fail "shard 1/5 of --lag 4 wrote frames"
+expect_status 0 "$TOOLS/kin-strain" --lag 4 --shard 1/5 --shard-by block run.kinf -o part1.xyz
+expect_stderr_has "shard 1/5: none of its "
+same_frames whole.xyz "${parts[@]}" && pass || fail "kin-strain --lag 4 in 5 blocks: not the unsplit frames"
+
 # 8. kin-msd --shard-by block takes a block of the origins (it took a stride's): its part record
 # holds consecutive origins, and the parts merge into the whole run's table.
 msd() { "$TOOLS/kin-msd" -q --max-lag 3 "$@" run.xyz; }
@@ -155,5 +193,13 @@ sed 's/ Timestep=[0-9-]*//' run.xyz > nosteps.xyz
 expect_status 0 "$TOOLS/kin-msd" -q --max-lag 3 first.xyz rest.xyz
 /usr/bin/python3 "$here/../tools/same_table.py" one.tsv "$work/out" && pass || fail "a run without steps in two files is not the run in one"
 grep -q "^# part=0:$((frames - 1)):1 " one.tsv && pass || fail "frames without steps are not numbered in order: $(grep '^# part=' one.tsv | cut -c1-60)"
+
+# S3. With --dt given (it wins over the frames' times), a gap in the frames' times is still a
+# snapshot missing: frames without steps, frame 5 left out.
+"$TOOLS/kin-convert" -q --frames 6: nosteps.xyz - --to extxyz | sed 's/ Timestep=[0-9-]*//' > late.xyz
+expect_status 1 "$TOOLS/kin-msd" -q --max-lag 3 --dt 0.5 first.xyz late.xyz
+expect_stderr_has "after the last frame, where the frames before are 0.4999"
+expect_status 1 "$TOOLS/kin-vacf" -q --max-lag 3 -c vx --dt 0.5 first.xyz late.xyz
+expect_stderr_has "is a snapshot missing?"
 
 finish

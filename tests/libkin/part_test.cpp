@@ -171,6 +171,23 @@ TEST(PartRecord, ReplicasFromOnePackingShareTheirFirstFrameAndMerge) {
   EXPECT_FALSE(merges(a, a));
 }
 
+TEST(PartRecord, TablesOfOneGridWithOtherValuesAreOtherFrames) {
+  // A table read as frames: rows are cells (no ids), their x and y the grid's, alike in every run.
+  const auto table = [](double scale) {
+    Frame f;
+    f.dim = 2;
+    f.resize(50);
+    auto x = f.add_real("x"), y = f.add_real("y"), v = f.add_real("mean_vx");
+    for (std::size_t i = 0; i < 50; ++i) {
+      x[i] = static_cast<double>(i % 10), y[i] = static_cast<double>(i / 10);
+      v[i] = scale * std::sin(static_cast<double>(i));
+    }
+    return f;
+  };
+  EXPECT_FALSE(FrameWitness::of(table(1.0)).same_frame(FrameWitness::of(table(2.0))));
+  EXPECT_TRUE(FrameWitness::of(table(1.0)).same_frame(FrameWitness::of(table(1.0))));
+}
+
 TEST(PartRecord, AMalformedRecordIsRefused) {
   for (const char* text : {"0:9", "0:9:1", "0:9:2 [0 t=0 n=1 ids=0000000000000001 r=]", "9:0:1 [9 t=0 n=1 ids=0 r=]",
                            "0:9:1 [3 t=0 n=1 ids=0000000000000001 r=1/2]", "0:0:0 [0 t=0 n=1 ids=0000000000000001 r=]",

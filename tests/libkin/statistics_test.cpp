@@ -218,6 +218,8 @@ class StatisticsOfARun : public ::testing::Test {
                                    .columns = {},
                                    .dim = 0,
                                    .boxes = {},
+                                   .context = {},
+                                   .pass_repeats = false,
                                    .tell = {}});
       out.push_back(every_statistic());
       Frame frame;

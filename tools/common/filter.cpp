@@ -131,7 +131,11 @@ PartRecord filter_frames_in_order(const CLI::App& app, const FrameInput& input, 
     if (!writer) writer = formats::open_writer(output.path, format);  // nothing written, no file
     writer->write(frame);
   }
-  if (!writer) throw Error(why_none());
+  if (!writer) {
+    const std::string why = why_none();
+    if (!why.empty()) throw Error(why);
+    writer = formats::open_writer(output.path, format);
+  }
   writer->close();
   return source.part();
 }
@@ -139,7 +143,9 @@ PartRecord filter_frames_in_order(const CLI::App& app, const FrameInput& input, 
 PartRecord filter_frames(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
                          const std::function<void(Frame&)>& fn) {
   const std::optional<formats::Format> format = output_format(output);
-  FrameSource source = open_frames(app, input);
+  FrameInput filtered = input;
+  filtered.pass_repeats = true;
+  FrameSource source = open_frames(app, filtered);
   Frame frame;
   if (!source.next(frame)) return source.part();
   auto writer = formats::open_writer(output.path, *format);

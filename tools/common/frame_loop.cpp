@@ -23,6 +23,7 @@ FrameSource open_frames(const CLI::App& app, const FrameInput& input) {
                                       .dim = input.dim,
                                       .boxes = {},
                                       .context = input.context,
+                                      .pass_repeats = input.pass_repeats,
                                       .tell = [](bool warning, const std::string& text) {
                                         if (warning) {
                                           warn(text);

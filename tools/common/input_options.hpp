@@ -23,6 +23,7 @@ struct FrameInput {
   std::string box, box_from, periodic;
   // The frames a shard's own frames are measured against (kin-strain's references), read too.
   formats::ShardContext context;
+  bool pass_repeats = false;  // a filter's: FrameSourceOptions::pass_repeats
 };
 void add_frame_input(CLI::App& app, FrameInput& input);
 // --dim 2|3 (add_frame_input declares it; for tools with inputs of their own).

@@ -17,7 +17,8 @@ namespace kin {
 // One frame as its content identifies it: step, time, grain count, a hash of its ids (the same
 // whatever the rows' order; 0 for a frame without ids) and the positions of four grains (those
 // whose ids hash lowest, so that a wall of fixed grains numbered first is not what is compared;
-// else the first rows; a frame without positions gives its first real columns' first values).
+// a frame without positions gives its first real columns' values; a frame without ids, a
+// table read as frames, four rows spread over it of its first six real columns).
 // Two witnesses are of the same frame when step, count and ids are equal and the time (unless
 // either frame has none) and positions agree to 1e-6 relative: a copy in single precision is
 // the frame, a replica of another seed is not.

@@ -49,7 +49,10 @@ std::string_view to_string(StrainConvention convention);
 
 struct StrainOptions {
   StrainConvention convention = StrainConvention::Ovito;
-  double cutoff = 0.0;     // neighbour distance; 0 means 2 * the reference frame's mean diameter
+  // The neighbour distance; 0: 2 d, of `diameter` when given (> 0), else the reference frame's
+  // mean (so that a shard, whose first frame is not the run's, measures as the run does).
+  double cutoff = 0.0;
+  double diameter = 0.0;
   int min_neighbours = 0;  // 0: the dimension (OVITO's rule: 2 in 2D, 3 in 3D)
   double min_eigen_ratio = 1e-3;
 };

@@ -17,12 +17,24 @@ bool LagSettings::owns(std::int64_t origin) const {
   return origin >= first && origin < end;
 }
 
-void EvenSpacing::add(std::int64_t k, std::int64_t step, double t) {
+void EvenSpacing::add(std::int64_t k, std::int64_t step, double t, double own_time) {
   last_step_ = step;
   if (k == 0) {
     first_step_ = step, first_time_ = last_time_ = t;
+    first_own_ = last_own_ = own_time;
     return;
   }
+  // With dt given, the frames' own times may be rounded or reset (it wins over them), but a gap
+  // of a frame or more is a snapshot missing all the same.
+  if (t != own_time && std::isfinite(own_time) && std::isfinite(last_own_) && k >= 2) {
+    const double mean = (last_own_ - first_own_) / static_cast<double>(k - 1), interval = own_time - last_own_;
+    if (mean > 0.0 && interval > 1.5 * mean) {
+      throw Error("frame " + std::to_string(k) + " is at time " + format_number(own_time) + ", " +
+                  format_number(interval) + " after the last frame, where the frames before are " +
+                  format_number(mean) + " apart: is a snapshot missing?");
+    }
+  }
+  last_own_ = own_time;
   if (k == 1) step_ = step - first_step_;
   if (step_ < 0) throw Error("the frame's step " + std::to_string(step) + " is before the first frame's");
   // (Frames whose steps do not advance say nothing of their spacing in steps.)

@@ -51,7 +51,7 @@ void MsdStatistic::add(const Frame& frame) {
   flow_.observe(format_number(affine_shear_rate(frame)));
   const std::int64_t k = frames_++;
   if (k == 0) dim_ = frame.dim;
-  spacing_.add(k, frame.step, tracker_.time());
+  spacing_.add(k, frame.step, tracker_.time(), frame.time);
   const bool mine = settings_.owns(k) && (!settings_.first_origin_only || k == 0);
   if (k == 0) first_ = FrameWitness::of(frame);
   if (mine) record_frame(frame, &first_);  // the part record holds the origins

@@ -64,7 +64,7 @@ void VacfStatistic::add(const Frame& frame) {
       if (!index_.emplace(ids_[i], i).second) throw Error("id " + std::to_string(ids_[i]) + " is in the frame twice");
     }
   }
-  spacing_.add(k, frame.step, t);
+  spacing_.add(k, frame.step, t, frame.time);
   ++frames_;
   Held now{k, std::vector<std::vector<double>>(settings_.columns.size(), std::vector<double>(ids_.size(), kNaN)),
            std::vector<char>(ids_.size(), 0)};

@@ -66,6 +66,10 @@ struct FrameSourceOptions {
   int dim = 0;  // 2 or 3 when the user knows it, 0 from the input
   BoxOverride boxes;
   ShardContext context;
+  // A frame the inputs hold twice is an error (a statistic would count it twice); for a filter
+  // (kin-convert, kin-gradient), whose frames a statistic reads next and refuses then, it is
+  // said once and passed on.
+  bool pass_repeats = false;
   // Told, once each, what a user should know of how the input was read (a box made up, ids in
   // file order: warning false; positions in single precision: true). Unset: not told.
   std::function<void(bool warning, const std::string& text)> tell;
@@ -133,7 +137,7 @@ class FrameSource {
   std::unordered_multimap<std::int64_t, Met> met_;  // the frames read so far, by step
   std::string boxed_;                               // how the last frame's box was made, when the user gave one
   std::optional<FrameWitness> anchor_;              // the inputs' first frame, all parts of the run share
-  bool said_box_ = false;
+  bool said_box_ = false, said_repeat_ = false;
   bool in_part_ = true;
 };
 

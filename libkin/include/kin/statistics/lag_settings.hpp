@@ -32,9 +32,11 @@ struct LagSettings {
 // digits are even). The spacing dt is the mean interval, (t_last - t_first) / (frames - 1).
 class EvenSpacing {
  public:
-  // Frame k (from 0) at its step and time (the tracker's: k dt when dt was given). Throws
-  // kin::Error for a frame off the spacing of the ones before.
-  void add(std::int64_t k, std::int64_t step, double t);
+  // Frame k (from 0) at its step and time (the tracker's: k dt when dt was given), and the time
+  // the frame carries (NaN: none). Throws kin::Error for a frame off the spacing of the ones
+  // before, and, when dt was given, for a gap in the frames' own times (an interval over 1.5
+  // times their mean: a snapshot missing from frames without steps).
+  void add(std::int64_t k, std::int64_t step, double t, double own_time);
   double dt() const { return dt_; }
   // The run's steps, "FIRST:LAST": parts of one run (split by their origins) have the same.
   // "" for a table from before the steps were said.
@@ -51,6 +53,7 @@ class EvenSpacing {
   std::string steps_;  // of a table read back
   bool read_back_ = false;
   double first_time_ = 0.0, last_time_ = 0.0, dt_ = 0.0;
+  double first_own_ = 0.0, last_own_ = 0.0;  // the frames' own times (dt given)
 };
 
 // The longest lag of a run of `frames` frames: the one asked for (0: half the frames, the
