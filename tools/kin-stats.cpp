@@ -226,7 +226,7 @@ int main(int argc, char** argv) {
           } else {
             s.add(frame);
           }
-          if (r.per_block) r.parts[k].add(frame, source.anchor());
+          if (r.per_block) r.parts[k].add(frame);
           if (!first) continue;
           if (const auto* rev_statistic = dynamic_cast<const kin::RevStatistic*>(&s);
               rev_statistic && !rev_statistic->widths_cut().empty()) {

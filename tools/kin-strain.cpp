@@ -89,15 +89,17 @@ int main(int argc, char** argv) {
           total += *counts;
           return true;
         },
-        [&]() -> std::string {
+        [&](const kin::tools::FrameSource& source) -> std::string {
           // A shard holds a part of the run: its frames may all come before their reference,
-          // and then its share of the output is empty (shards written together are the run's).
-          if (!input.shard.whole() && frames > 0) {
+          // and then its share of the output is none (the shards' files together are the run's).
+          const std::int64_t run = source.selected_index() + 1, first_measured = reference ? *reference : lag;
+          if (!input.shard.whole() && frames > 0 && run > first_measured) {
             kin::tools::info("shard " + std::to_string(input.shard.k) + "/" + std::to_string(input.shard.n) + ": " +
-                             "none of its " + std::to_string(frames) + " frames has its reference: none written");
+                             "none of its " + std::to_string(frames) +
+                             " frames has its reference: none written, no file made");
             return "";
           }
-          return "the input has " + std::to_string(frames) + " frame" + (frames == 1 ? "" : "s") + ": " +
+          return "the input has " + std::to_string(run) + " frame" + (run == 1 ? "" : "s") + ": " +
                  (reference ? "--reference " + std::to_string(*reference) + " is not among them"
                             : "--lag " + std::to_string(lag) + " needs more than " + std::to_string(lag));
         });

@@ -1,12 +1,15 @@
 #include "kin/formats/frame_source.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <tuple>
 
 #include "kin/error.hpp"
 #include "kin/formats/output_check.hpp"
 #include "kin/formats/series.hpp"
 #include "kin/frame_check.hpp"
+#include "kin/number_format.hpp"
 #include "kin/partition.hpp"
 
 namespace kin::formats {
@@ -90,14 +93,7 @@ bool FrameSource::next(Frame& frame) {
     const bool selected = frames.wanted(index_);
     const bool own = selected && in_shard(selected_);
     if (!selected || (!own && !in_context(selected_))) {
-      if (index_ == 0) {
-        // (The inputs' first frame, parsed to witness it: parts of one run share it.)
-        Frame first;
-        got = read_prepared(first);
-        if (got) anchor_ = FrameWitness::of(first);
-      } else {
-        got = reader_->skip();
-      }
+      got = reader_->skip();
       selected_ += got && selected;
     } else {
       got = read_prepared(frame);
@@ -107,9 +103,8 @@ bool FrameSource::next(Frame& frame) {
         } catch (const Error& e) {
           throw Error(reader_->name() + ": frame " + std::to_string(file_index_) + ": " + e.what());
         }
-        if (index_ == 0) anchor_ = FrameWitness::of(frame);
         in_part_ = own;
-        if (own) part_.add(frame, anchor());
+        if (own) part_.add(frame);
         if (!boxed_.empty() && !said_box_ && options_.tell) options_.tell(false, "box: " + boxed_);
         said_box_ = said_box_ || !boxed_.empty();
         ++index_, ++file_index_, ++selected_;
@@ -166,17 +161,30 @@ bool FrameSource::read_prepared(Frame& frame) {
 void FrameSource::refuse_met_twice(const Frame& frame) {
   FrameWitness witness = FrameWitness::of(frame);
   const std::string here = reader_->name() + ": frame " + std::to_string(file_index_);
-  const auto [first, last] = met_.equal_range(witness.step);
+  // A frame without a step of its own is numbered by its place in the inputs: the same frame in
+  // two of them has two numbers, and is looked for by its time (to single precision) and grains.
+  const bool stepless = reader_->stepless();
+  std::int64_t key = witness.step;
+  if (stepless) {
+    witness.step = 0;
+    const auto time = std::bit_cast<std::uint32_t>(static_cast<float>(witness.time));
+    key = static_cast<std::int64_t>(witness.ids ^ (std::uint64_t{time} << 24) ^
+                                    static_cast<std::uint64_t>(witness.count));
+  }
+  auto& met = stepless ? met_without_steps_ : met_;
+  const auto [first, last] = met.equal_range(key);
   for (auto it = first; it != last; ++it) {
     if (!it->second.witness.same_frame(witness)) continue;
-    const std::string why = "its frame of step " + std::to_string(witness.step) + " is " + it->second.where +
-                            "'s (the same grains and positions): the inputs hold it twice";
+    const std::string what = stepless ? "its frame of time " + format_number(frame.time) + " (no step)"
+                                      : "its frame of step " + std::to_string(witness.step);
+    const std::string why =
+        what + " is " + it->second.where + "'s (the same grains and positions): the inputs hold it twice";
     if (!options_.pass_repeats) throw Error(why + ", and it would count twice");
     if (!said_repeat_ && options_.tell) options_.tell(true, here + ": " + why + "; passed on (a statistic refuses it)");
     said_repeat_ = true;
     return;
   }
-  met_.emplace(witness.step, Met{std::move(witness), here});
+  met.emplace(key, Met{std::move(witness), here});
 }
 
 std::string FrameSource::where() const {

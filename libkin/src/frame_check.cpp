@@ -132,13 +132,16 @@ std::size_t place_in_box(Frame& frame, bool strict) {
       // A grain overlapping a wall sits past the file's box by up to its radius; where the radius
       // is not given, a file's own box may still be the walls' (a grain's centre 5% of the box
       // beyond), a box given is not.
-      const double r_k = with_radius && std::isfinite(radius[k]) ? radius[k] : 0.0;
-      const double tolerance = (strict ? r_k : std::max(r_k, 0.05 * depth[a])) + 1e-9 * depth[a];
+      const bool has_radius = with_radius && std::isfinite(radius[k]);
+      const double tolerance = (has_radius ? radius[k] : strict ? 0.0 : 0.05 * depth[a]) + 1e-9 * depth[a];
       if ((strict || !box.periodic[a]) && outside > tolerance) {
         throw Error(grain_name(frame, k) + " is at " + kAxes[a] + " = " + format_number(r0[a]) + ", outside the " +
                     (strict ? "box given" : "box") + " (" + kAxes[a] + " from " + format_number(box.lo[a]) + " to " +
                     format_number(box.hi(a)) + (box.periodic[a] ? "" : ", not periodic") + ") by " +
-                    format_number(outside) + (with_radius ? ", more than its radius" : ""));
+                    format_number(outside) +
+                    (has_radius ? ", more than its radius"
+                     : strict   ? ""
+                                : ", more than 5% of the box"));
       }
       if (!box.periodic[a] || (a == 1 && y_waits)) continue;
       const double images = std::floor(s[a]);

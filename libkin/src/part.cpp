@@ -18,6 +18,10 @@ namespace {
 constexpr std::size_t kWitnessGrains = 4;
 constexpr std::size_t kSampled = 4;
 constexpr std::size_t kTableColumns = 6;
+// Runs longer than 2^40 frames, and strides beyond 2^62, are none a record holds (so that no
+// sum of steps or frames overflows).
+constexpr std::int64_t kLongestRun = std::int64_t{1} << 40;
+constexpr std::int64_t kLongestStride = std::int64_t{1} << 62;
 
 // Products of two strides need more than 64 bits.
 __extension__ using Wide = __int128;
@@ -153,43 +157,33 @@ bool FrameWitness::same_frame(const FrameWitness& o) const {
   return true;
 }
 
-void PartRecord::add(const Frame& frame, const FrameWitness* anchor) { add(FrameWitness::of(frame), anchor); }
+void PartRecord::add(const Frame& frame) { add(FrameWitness::of(frame)); }
 
-namespace {
-
-bool same_anchor(const std::optional<FrameWitness>& a, const FrameWitness* b) {
-  if (!a || !b) return !a && !b;
-  return a->step == b->step && a->same_frame(*b);
-}
-
-}  // namespace
-
-void PartRecord::add(const FrameWitness& w, const FrameWitness* anchor) {
-  if (!runs_.empty() && same_anchor(runs_.back().anchor, anchor)) {
+void PartRecord::add(const FrameWitness& w) {
+  if (!runs_.empty()) {
     Run& r = runs_.back();
     const bool one = r.first == r.last && r.stride != 0;
     if (w.step == r.first && (one || r.stride == 0)) {
-      // Frames that do not advance in step (made without one): one step repeated.
+      // Frames that do not advance in step: one step repeated.
       r.stride = 0;
       ++r.repeats;
       if (r.witnesses.size() < 1 + kSampled) r.witnesses.push_back(w);
       return;
     }
-    if (r.stride != 0 && w.step > r.last && (one || w.step - r.last == r.stride)) {
+    const Wide advance = static_cast<Wide>(w.step) - r.last;
+    if (r.stride != 0 && advance > 0 && (one || advance == r.stride) && advance <= kLongestStride) {
       if (one) r.stride = w.step - r.first;
       r.last = w.step;
       // The sampled steps after the first frame's, lowest key first.
       auto& kept = r.witnesses;
       kept.push_back(w);
       std::stable_sort(kept.begin() + 1, kept.end(),
-                       [](const auto& a, const auto& b) { return sample_key(a.step) < sample_key(b.step); });
+                       [](const auto& x, const auto& y) { return sample_key(x.step) < sample_key(y.step); });
       if (kept.size() > 1 + kSampled) kept.pop_back();
       return;
     }
   }
-  Run r{w.step, w.step, 1, 1, {w}, std::nullopt};
-  if (anchor) r.anchor = *anchor;
-  runs_.push_back(std::move(r));
+  runs_.push_back(Run{w.step, w.step, 1, 1, {w}});
 }
 
 std::int64_t PartRecord::frames() const {
@@ -203,45 +197,43 @@ std::string PartRecord::overlap(const Run& a, const Run& b) {
   const auto common = first_common(a.first, a.last, std::max<std::int64_t>(a.stride, 1), b.first, b.last,
                                    std::max<std::int64_t>(b.stride, 1));
   if (!common) return "";
-  std::vector<const FrameWitness*> mine, theirs;
-  for (const auto& w : a.witnesses) mine.push_back(&w);
-  for (const auto& w : b.witnesses) theirs.push_back(&w);
-  // (A step repeated names no one frame: anchors of such runs, frames of the inputs the parts
-  // may not hold, say nothing of them.)
+  // A step repeated names no one frame: there, frames of one time (when both have one) are
+  // compared instead.
   const bool stepped = a.stride != 0 && b.stride != 0;
-  if (a.anchor && stepped) mine.push_back(&*a.anchor);
-  if (b.anchor && stepped) theirs.push_back(&*b.anchor);
+  const auto same_moment = [&](const FrameWitness& x, const FrameWitness& y) {
+    if (stepped) return x.step == y.step;
+    return !std::isnan(x.time) && !std::isnan(y.time) && close(x.time, y.time);
+  };
   // Of the same grains? Their witnesses' counts and ids say (a run's frames may differ in count).
-  // A frame of a step of both that differs says other runs, even where another agrees (replicas
-  // from one packing share their first frame).
+  // A frame of a moment of both that differs says other runs, even where another agrees
+  // (replicas from one packing share their first frame).
   bool same_grains = false, differ = false;
   const FrameWitness* matched = nullptr;
-  for (const auto* x : mine) {
-    for (const auto* y : theirs) {
-      if (x->count != y->count || x->ids != y->ids) continue;
+  for (const auto& x : a.witnesses) {
+    for (const auto& y : b.witnesses) {
+      if (x.count != y.count || x.ids != y.ids) continue;
       same_grains = true;
-      if (x->step != y->step) continue;
-      if (!x->same_frame(*y)) {
-        differ = differ || stepped;
+      if (x.step != y.step) continue;
+      if (!x.same_frame(y)) {
+        differ = differ || same_moment(x, y);
       } else if (matched == nullptr) {
-        matched = x;
+        matched = &x;
       }
     }
   }
-  if (differ) return "";
+  // (Where the step names no frame, one that matches is the same frame whatever else differs.)
+  if (!same_grains || (differ && (stepped || matched == nullptr))) return "";
   if (matched != nullptr) {
     return "it holds the frame of step " + std::to_string(matched->step) + " (" + std::to_string(matched->count) +
            " grains, the same ids and positions) that another part holds already (of " +
            describe_steps(a.first, a.last) + " here, " + describe_steps(b.first, b.last) + " there)";
   }
-  // Frames of one step repeated (made without steps) that no witness matches are taken as other
-  // frames: nothing orders them.
-  if (!same_grains || a.stride == 0 || b.stride == 0) return "";
   return "it holds frames of " + describe_steps(a.first, a.last) + " and another part of " +
          describe_steps(b.first, b.last) + " (both from step " + std::to_string(*common) + ", " +
-         std::to_string(a.witnesses.front().count) +
-         " grains, the same ids), and no step of both is witnessed to tell two runs apart: refused rather than "
-         "counted twice (parts of two runs merge when they hold a frame of the same step)";
+         std::to_string(a.witnesses.front().count) + " grains, the same ids), and no " + (stepped ? "step" : "time") +
+         " of both is witnessed to tell two runs apart: refused rather than counted twice (parts of two runs merge "
+         "when they hold a frame of the same " +
+         (stepped ? "step)" : "step and time)");
 }
 
 void PartRecord::merge(const PartRecord& other) {
@@ -262,7 +254,6 @@ std::string PartRecord::to_text() const {
     out.append(":").append(std::to_string(r.stride));
     if (r.stride == 0) out.append("*").append(std::to_string(r.repeats));
     for (const auto& w : r.witnesses) out.append(" ").append(witness_text(w));
-    if (r.anchor) out.append(" anchor ").append(witness_text(*r.anchor));
   }
   return out;
 }
@@ -319,9 +310,8 @@ class RecordText {
     return *v;
   }
   [[noreturn]] void fail() const {
-    throw Error(
-        "part record: cannot read it at '" + printable(text_.substr(at_, 40)) +
-        "' (expected FIRST:LAST:STRIDE[*FRAMES] [STEP t=TIME n=COUNT ids=HEX r=V/V/...] ... [anchor ...] | ...)");
+    throw Error("part record: cannot read it at '" + printable(text_.substr(at_, 40)) +
+                "' (expected FIRST:LAST:STRIDE[*FRAMES] [STEP t=TIME n=COUNT ids=HEX r=V/V/...] ... | ...)");
   }
 
  private:
@@ -371,19 +361,18 @@ PartRecord PartRecord::from_text(const std::string& text) {
     if (r.stride == 0) {
       in.expect('*');
       r.repeats = in.integer("[|");
-      if (r.last != r.first || r.repeats < 1) in.fail();
-    } else if (r.last < r.first || r.stride < 1 || (r.last - r.first) % r.stride != 0 ||
-               (r.last - r.first) / r.stride > (std::int64_t{1} << 40)) {
-      in.fail();
+      if (r.last != r.first || r.repeats < 1 || r.repeats > kLongestRun) in.fail();
+    } else {
+      const Wide span = static_cast<Wide>(r.last) - r.first;
+      if (span < 0 || r.stride < 1 || r.stride > kLongestStride || span % r.stride != 0 ||
+          span / r.stride >= kLongestRun) {
+        in.fail();
+      }
     }
     while (in.take('[')) {
       FrameWitness w = read_witness(in);
       if (w.step < r.first || w.step > r.last || (r.stride > 0 && (w.step - r.first) % r.stride != 0)) in.fail();
       r.witnesses.push_back(std::move(w));
-    }
-    if (in.take_word("anchor")) {
-      in.expect('[');
-      r.anchor = read_witness(in);
     }
     if (r.witnesses.empty() || r.witnesses.front().step != r.first) in.fail();
     record.runs_.push_back(std::move(r));

@@ -12,7 +12,6 @@
 
 #include "kin/defaults.hpp"
 #include "kin/frame.hpp"
-#include "kin/part.hpp"
 #include "kin/table.hpp"
 
 namespace kin::python {
@@ -23,11 +22,10 @@ namespace py = pybind11;
 // that its table and merges are the tool's), and what the analyses resolved on it.
 struct PyFrame {
   Frame frame;
-  std::string identity;                // the content identity of its input ("" for a frame made in Python)
-  std::int64_t index = -1;             // its index in that input
-  std::string inputs;                  // the "# inputs=" of the read that gave it
-  std::string where;                   // "INPUT: frame K", put before the message of an error about it
-  std::optional<FrameWitness> anchor;  // its input's first frame (part records: kin/part.hpp)
+  std::string identity;     // the content identity of its input ("" for a frame made in Python)
+  std::int64_t index = -1;  // its index in that input
+  std::string inputs;       // the "# inputs=" of the read that gave it
+  std::string where;        // "INPUT: frame K", put before the message of an error about it
   std::map<std::string, Resolved> resolved;
 };
 

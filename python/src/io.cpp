@@ -85,7 +85,6 @@ class FrameReader {
       r.frame.identity = source_->identity();
       r.frame.index = source_->file_index();
       r.frame.where = source_->where();
-      if (const auto* anchor = source_->anchor()) r.frame.anchor = *anchor;
     }
     return r;
   }

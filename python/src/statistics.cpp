@@ -103,7 +103,7 @@ class PyStatistic {
       without_gil([&] { s.add(f.frame); });
       // The part record: which frames it holds, by what they hold (as the tool's table says),
       // whether the frame was read or made in Python.
-      s.record_frame(f.frame, f.anchor ? &*f.anchor : nullptr);
+      s.record_frame(f.frame);
     });
     empty_ = false;
     if (inputs_.empty()) {

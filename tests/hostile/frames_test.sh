@@ -118,4 +118,26 @@ grep -q "ITEM: BOX BOUNDS ff ff" past.dump && ! grep -q radius past.dump && pass
 expect_status 0 "$TOOLS/kin-convert" -q past.dump past.xyz
 expect_status 0 "$TOOLS/kin-pdf" -q -c vx past.dump
 
+# A grain with a radius is held to it: 0.58 past a wall with radius 0.5 is refused, radii or not
+# beside a box of 12 (5% of it, 0.6, is the tolerance only without radii).
+/usr/bin/python3 - d0.dump "ff ff" 0.58 radius.dump <<'PY'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+at = next(k for k, l in enumerate(lines) if l.startswith("ITEM: BOX BOUNDS"))
+lines[at] = lines[at].replace("pp pp", sys.argv[2])
+xlo, xhi = (float(v) for v in lines[at + 1].split()[:2])
+cols = lines[at + 4].split()[2:]
+f = lines[at + 5].split()
+f[cols.index("x")] = repr(xhi + float(sys.argv[3]))
+lines[at + 5] = " ".join(f)
+open(sys.argv[4], "w").write("\n".join(lines))
+PY
+expect_status 1 "$TOOLS/kin-convert" -q radius.dump radius.xyz
+expect_stderr_has "outside the box (x from 0 to 12, not periodic) by 0.58"
+expect_stderr_has ", more than its radius"
+# --frames 1: passes over a damaged frame 0 unread.
+awk 'BEGIN { f = 0 } /^ITEM: TIMESTEP/ { f++ } f == 1 && /^1 1 / { $4 = "nan" } { print }' s.dump > nan0.dump
+expect_status 1 "$TOOLS/kin-pdf" -q -c vx nan0.dump
+expect_status 0 "$TOOLS/kin-pdf" -q -c vx --frames 1: nan0.dump
+
 finish

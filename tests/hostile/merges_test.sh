@@ -79,6 +79,22 @@ expect_status 1 "$TOOLS/kin-pdf" -q -c vx 'glob/dump10769.txt' 'glob/dump10769.v
 expect_one_line
 expect_stderr_has "its frame of step 10769 is glob/dump10769.txt: frame 0's (the same grains and positions): the inputs hold it twice"
 
+# After review: a part whose inputs begin with a replica holds the run all the same (the first
+# frame of the inputs, once recorded, let it merge with the run: counted twice).
+pdf replica.xyz s.xyz > both.tsv
+expect_status 1 "$TOOLS/kin-merge" file.tsv both.tsv
+expect_stderr_has "that another part holds already"
+# Frames without steps met twice in one read are refused (numbered over the inputs, a copy has
+# other numbers), and frames of one step repeated are told apart by their times: a part of them
+# merged with them is refused.
+sed 's/ Timestep=[0-9]*//' s.xyz > nostep.xyz && cp nostep.xyz nostep2.xyz
+expect_status 1 "$TOOLS/kin-pdf" -q -c vx nostep.xyz nostep2.xyz
+expect_stderr_has "(no step) is nostep.xyz: frame 0's (the same grains and positions): the inputs hold it twice"
+sed 's/ Timestep=[0-9]*/ Timestep=0/' s.xyz > step0.xyz
+pdf step0.xyz > all0.tsv && pdf --frames 1: step0.xyz > late0.tsv
+expect_status 1 "$TOOLS/kin-merge" all0.tsv late0.tsv
+expect_stderr_has "kin-merge: error: late0.tsv: it holds"
+
 # R6. A filter passes a frame the inputs hold twice on, said once (the statistic after it refuses
 # it): converting such a glob is how one finds and drops the copy.
 expect_status 0 "$TOOLS/kin-convert" 'glob/dump10769.txt' 'glob/dump10769.vtp' both.xyz

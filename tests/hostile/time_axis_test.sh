@@ -82,16 +82,23 @@ same_frames whole.xyz part1.xyz part2.xyz && pass || fail "kin-strain of growing
 
 # R7. A shard whose own frames all come before their reference writes its share, none, and says
 # so (it was an error, failing an array job whose other shards held the run).
+rm -f part*.xyz
 "$TOOLS/kin-strain" -q --lag 4 run.kinf -o whole.xyz
 parts=()
 for k in 1 2 3 4 5; do
   expect_status 0 "$TOOLS/kin-strain" --lag 4 --shard "$k/5" --shard-by block run.kinf -o "part$k.xyz"
   parts+=("part$k.xyz")
 done
-[ ! -s part1.xyz ] && pass || fail "shard 1/5 of --lag 4 wrote frames"
-expect_status 0 "$TOOLS/kin-strain" --lag 4 --shard 1/5 --shard-by block run.kinf -o part1.xyz
+[ ! -e part1.xyz ] && pass || fail "shard 1/5 of --lag 4 made a file"
+expect_status 0 "$TOOLS/kin-strain" --lag 4 --shard 1/5 --shard-by block run.kinf -o part1.h5
 expect_stderr_has "shard 1/5: none of its "
-same_frames whole.xyz "${parts[@]}" && pass || fail "kin-strain --lag 4 in 5 blocks: not the unsplit frames"
+[ ! -e part1.h5 ] && pass || fail "shard 1/5 of --lag 4 made an H5MD file"
+same_frames whole.xyz part[2-5].xyz && pass || fail "kin-strain --lag 4 in 5 blocks: not the unsplit frames"
+# A run too short for its reference is refused by every shard, as unsplit.
+expect_status 1 "$TOOLS/kin-strain" --reference 500 --shard 1/2 run.kinf -o p.xyz
+expect_stderr_has "kin-strain: error: the input has $frames frames: --reference 500 is not among them"
+expect_status 1 "$TOOLS/kin-strain" --lag 500 --shard 2/2 --shard-by block run.kinf -o p.xyz
+expect_stderr_has "--lag 500 needs more than 500"
 
 # 8. kin-msd --shard-by block takes a block of the origins (it took a stride's): its part record
 # holds consecutive origins, and the parts merge into the whole run's table.
@@ -201,5 +208,22 @@ expect_status 1 "$TOOLS/kin-msd" -q --max-lag 3 --dt 0.5 first.xyz late.xyz
 expect_stderr_has "after the last frame, where the frames before are 0.4999"
 expect_status 1 "$TOOLS/kin-vacf" -q --max-lag 3 -c vx --dt 0.5 first.xyz late.xyz
 expect_stderr_has "is a snapshot missing?"
+
+# ...but times rounded to fewer digits than dt, or reset by a restart, say nothing of gaps: a
+# --dt given wins over them.
+/usr/bin/python3 - run.xyz rounded.xyz reset.xyz <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+times = iter(range(10**6))
+open(sys.argv[2], "w").write(re.sub(r"Time=(\S+)", lambda m: "Time=%d" % round(float(m.group(1))), text))
+frames = [0]
+def reset(m):
+    frames[0] += 1
+    return "Time=%r" % (float(m.group(1)) - (100.0 if frames[0] > 6 else 0.0))
+open(sys.argv[3], "w").write(re.sub(r"Time=(\S+)", reset, text))
+PY
+expect_status 0 "$TOOLS/kin-msd" -q --max-lag 3 --dt 0.5 rounded.xyz
+expect_status 0 "$TOOLS/kin-msd" -q --max-lag 3 --dt 0.5 reset.xyz
+expect_status 0 "$TOOLS/kin-vacf" -q --max-lag 3 -c vx --dt 0.5 reset.xyz
 
 finish

@@ -33,6 +33,7 @@ std::vector<Frame> random_walks(int grains, int frames, double step, double dt, 
     }
     Frame f;
     f.dim = 2;
+    f.step = k;  // (as FrameSource numbers frames without steps)
     f.time = k * dt;
     f.box.lengths = {30.0, 30.0, 1.0};
     f.box.periodic = {true, true, false};

@@ -145,30 +145,28 @@ TEST(PartRecord, FramesWithoutStepsAreOneRunOfTheirCount) {
   EXPECT_TRUE(merges(a, b));
 }
 
-TEST(PartRecord, PartsOfOneRunShareTheirAnchorReplicasDoNot) {
-  // Two parts of one run, over overlapping steps that neither witnesses for the other, are told
-  // to be one run by the first frame of their inputs; a replica's part has its own.
-  const FrameWitness anchor = FrameWitness::of(frame_of(1, 1)), other = FrameWitness::of(frame_of(1, 2));
-  PartRecord long_run, part, replica;
-  for (std::int64_t s = 1; s <= 999; s += 2) long_run.add(frame_of(s, 1), &anchor);
-  for (std::int64_t s = 301; s <= 303; s += 2) part.add(frame_of(s, 1), &anchor), replica.add(frame_of(s, 2), &other);
-  EXPECT_TRUE(merges(long_run, replica));
-  try {
-    PartRecord a = long_run;
-    a.merge(part);
-    FAIL() << "merged";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("holds the frame of step 1"), std::string::npos) << e.what();
-  }
-  EXPECT_EQ(PartRecord::from_text(part.to_text()), part);
-}
-
 TEST(PartRecord, ReplicasFromOnePackingShareTheirFirstFrameAndMerge) {
-  const FrameWitness packing = FrameWitness::of(frame_of(0, 1));
   PartRecord a, b;
-  for (std::int64_t s = 10; s <= 50; s += 10) a.add(frame_of(s, 1), &packing), b.add(frame_of(s, 2), &packing);
+  a.add(frame_of(0, 1)), b.add(frame_of(0, 1));
+  for (std::int64_t s = 10; s <= 50; s += 10) a.add(frame_of(s, 1)), b.add(frame_of(s, 2));
   EXPECT_TRUE(merges(a, b));
   EXPECT_FALSE(merges(a, a));
+}
+
+TEST(PartRecord, FramesOfOneStepAreToldApartByTheirTimes) {
+  // Frames all of step 0 (a file that says so) at times k: a part of them is refused, a
+  // replica's (other frames at the same times) merges.
+  const auto run = [](std::uint64_t seed, int from, int to) {
+    PartRecord r;
+    for (int k = from; k < to; ++k) {
+      Frame f = frame_of(k, seed);
+      f.step = 0;
+      r.add(f);
+    }
+    return r;
+  };
+  EXPECT_FALSE(merges(run(1, 0, 20), run(1, 6, 20)));
+  EXPECT_TRUE(merges(run(1, 0, 20), run(2, 0, 20)));
 }
 
 TEST(PartRecord, TablesOfOneGridWithOtherValuesAreOtherFrames) {
@@ -192,7 +190,10 @@ TEST(PartRecord, AMalformedRecordIsRefused) {
   for (const char* text : {"0:9", "0:9:1", "0:9:2 [0 t=0 n=1 ids=0000000000000001 r=]", "9:0:1 [9 t=0 n=1 ids=0 r=]",
                            "0:9:1 [3 t=0 n=1 ids=0000000000000001 r=1/2]", "0:0:0 [0 t=0 n=1 ids=0000000000000001 r=]",
                            "0:1:0*2 [0 t=0 n=1 ids=0000000000000001 r=]", "0:0:1 [0 t=0 n=-1 ids=0000000000000001 r=]",
-                           "0:0:1 [0 t=0 n=1 ids=1 r=]"}) {
+                           "0:0:1 [0 t=0 n=1 ids=1 r=]",
+                           "-9223372036854775808:9223372036854775807:1 [-9223372036854775808 t=0 n=1 "
+                           "ids=0000000000000001 r=]",
+                           "0:0:0*99999999999999999 [0 t=0 n=1 ids=0000000000000001 r=]"}) {
     EXPECT_THROW(PartRecord::from_text(text), Error) << text;
   }
 }

@@ -38,6 +38,7 @@ std::vector<Frame> ou_frames(int grains, int frames, double s, double tau_c, std
     }
     Frame f;
     f.dim = 2;
+    f.step = k;  // (as FrameSource numbers frames without steps)
     f.time = k;
     f.box.lengths = {200.0, 200.0, 1.0};
     f.box.periodic = {true, true, false};

@@ -119,7 +119,7 @@ formats::Format output_format(const FrameOutput& output) {
 
 PartRecord filter_frames_in_order(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
                                   const std::function<bool(Frame&, const FrameSource&)>& fn,
-                                  const std::function<std::string()>& why_none) {
+                                  const std::function<std::string(const FrameSource&)>& why_none) {
   const formats::Format format = output_format(output);
   FrameSource source = open_frames(app, input);
   Frame frame;
@@ -132,9 +132,9 @@ PartRecord filter_frames_in_order(const CLI::App& app, const FrameInput& input, 
     writer->write(frame);
   }
   if (!writer) {
-    const std::string why = why_none();
+    const std::string why = why_none(source);
     if (!why.empty()) throw Error(why);
-    writer = formats::open_writer(output.path, format);
+    return source.part();
   }
   writer->close();
   return source.part();

@@ -21,11 +21,11 @@ PartRecord filter_frames(const CLI::App& app, const FrameInput& input, const Fra
 // time, in input order, with every thread inside it, and the source they come from (whether a
 // frame is the part's own or context, its index in the selection), and says whether the frame
 // is written (false: it is left out). An input that leaves no frame written is an error:
-// why_none says why; "" says it is not (a shard whose frames are all before their reference:
-// the output is then written empty).
+// why_none (given the source, read to its end) says why; "" says it is not (a shard whose frames
+// all come before their reference: nothing is written, no file made).
 PartRecord filter_frames_in_order(const CLI::App& app, const FrameInput& input, const FrameOutput& output,
                                   const std::function<bool(Frame&, const FrameSource&)>& fn,
-                                  const std::function<std::string()>& why_none);
+                                  const std::function<std::string(const FrameSource&)>& why_none);
 int filter_threads();  // the most threads that run fn at once
 int filter_thread();   // which of them runs this call, from 0
 

@@ -35,15 +35,12 @@ struct FrameWitness {
 
 class PartRecord {
  public:
-  // A frame taken, in the order the frames come, with its run's first frame (its anchor: the
-  // first frame of the inputs it was read from, when known): consecutive frames of one anchor
-  // whose steps advance by the same stride make one run (a whole trajectory is one; frames made
-  // without steps, all of step 0, one run too), recorded by its steps and the witnesses of its
-  // first frame, of the four steps whose hash is lowest (a sample that two parts over
-  // overlapping steps likely share), and of its anchor (which parts of one run, or replicas run
-  // alike, share whatever frames they hold).
-  void add(const Frame& frame, const FrameWitness* anchor = nullptr);
-  void add(const FrameWitness& witness, const FrameWitness* anchor = nullptr);
+  // A frame taken, in the order the frames come: consecutive frames whose steps advance by the
+  // same stride make one run (a whole trajectory is one; frames of one step repeated, one run
+  // too), recorded by its steps and the witnesses of its first frame and of the four steps whose
+  // hash is lowest (a sample that two parts over overlapping steps likely share).
+  void add(const Frame& frame);
+  void add(const FrameWitness& witness);
   // Adds other's runs; throws kin::Error when both hold a frame: a step of both of runs of the
   // same grains (count and ids) whose witnesses at a step of both agree, or where no step of both
   // is witnessed (then they cannot be told apart, and are refused rather than counted twice).
@@ -51,8 +48,8 @@ class PartRecord {
   bool empty() const { return runs_.empty(); }
   std::int64_t frames() const;
 
-  // "FIRST:LAST:STRIDE[*FRAMES] [STEP t=TIME n=COUNT ids=HEX r=V/V/...] [...] [anchor STEP ...]
-  // | ..." (runs in order; a stride of 0 is one step repeated, FRAMES times); "" when empty.
+  // "FIRST:LAST:STRIDE[*FRAMES] [STEP t=TIME n=COUNT ids=HEX r=V/V/...] [...] | ..." (runs in
+  // order; a stride of 0 is one step repeated, FRAMES times); "" when empty.
   // from_text throws kin::Error on a malformed record.
   std::string to_text() const;
   static PartRecord from_text(const std::string& text);
@@ -64,7 +61,6 @@ class PartRecord {
     std::int64_t first = 0, last = 0, stride = 1;  // stride 0: the step `first` repeated
     std::int64_t repeats = 1;                      // with stride 0, the frames
     std::vector<FrameWitness> witnesses;           // the first frame's, then the sampled steps'
-    std::optional<FrameWitness> anchor;
     std::int64_t frames() const { return stride == 0 ? repeats : (last - first) / stride + 1; }
   };
   // Why runs a (this part's) and b (another's) hold the same frames, or "" when they do not.

@@ -45,10 +45,9 @@ class Statistic {
   // merge without the check, and the merge holds none).
   const std::optional<PartRecord>& part() const { return part_; }
   void set_part(std::optional<PartRecord> part) { part_ = std::move(part); }
-  // Records a frame in the part record (made if there is none), with the first frame of the
-  // inputs it came from when known (PartRecord::add): what a front end that adds frames itself
-  // records of them.
-  void record_frame(const Frame& frame, const FrameWitness* anchor = nullptr) { own_part().add(frame, anchor); }
+  // Records a frame in the part record (made if there is none): what a front end that adds
+  // frames itself records of them.
+  void record_frame(const Frame& frame) { own_part().add(frame); }
 
  protected:
   // For merge(): other as this statistic's own type, or an error naming both.

@@ -22,15 +22,20 @@ void EvenSpacing::add(std::int64_t k, std::int64_t step, double t, double own_ti
   if (k == 0) {
     first_step_ = step, first_time_ = last_time_ = t;
     first_own_ = last_own_ = own_time;
+    own_times_increase_ = true;
     return;
   }
   // With dt given, the frames' own times may be rounded or reset (it wins over them), but a gap
   // of a frame or more is a snapshot missing all the same.
-  if (t != own_time && std::isfinite(own_time) && std::isfinite(last_own_) && k >= 2) {
-    const double mean = (last_own_ - first_own_) / static_cast<double>(k - 1), interval = own_time - last_own_;
-    if (mean > 0.0 && interval > 1.5 * mean) {
+  // Times that stand still or go back (rounded to fewer digits than dt, reset by a restart) say
+  // nothing of gaps from then on.
+  const double own_interval = own_time - last_own_;
+  if (!(own_interval > 0.0)) own_times_increase_ = false;
+  if (t != own_time && own_times_increase_ && std::isfinite(own_time) && std::isfinite(last_own_) && k >= 2) {
+    const double mean = (last_own_ - first_own_) / static_cast<double>(k - 1);
+    if (mean > 0.0 && own_interval > 1.5 * mean) {
       throw Error("frame " + std::to_string(k) + " is at time " + format_number(own_time) + ", " +
-                  format_number(interval) + " after the last frame, where the frames before are " +
+                  format_number(own_interval) + " after the last frame, where the frames before are " +
                   format_number(mean) + " apart: is a snapshot missing?");
     }
   }

@@ -53,8 +53,7 @@ void MsdStatistic::add(const Frame& frame) {
   if (k == 0) dim_ = frame.dim;
   spacing_.add(k, frame.step, tracker_.time(), frame.time);
   const bool mine = settings_.owns(k) && (!settings_.first_origin_only || k == 0);
-  if (k == 0) first_ = FrameWitness::of(frame);
-  if (mine) record_frame(frame, &first_);  // the part record holds the origins
+  if (mine) record_frame(frame);  // the part record holds the origins
   if (k == 0) {
     grains_ = tracker_.ids().size();
     slots_ = static_cast<std::size_t>(settings_.max_lag + kBatch);

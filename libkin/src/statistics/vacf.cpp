@@ -58,7 +58,6 @@ void VacfStatistic::add(const Frame& frame) {
   }
   const std::int64_t k = frames_;
   if (k == 0) {
-    first_ = FrameWitness::of(frame);
     ids_.assign(id.begin(), id.end());
     for (std::size_t i = 0; i < ids_.size(); ++i) {
       if (!index_.emplace(ids_[i], i).second) throw Error("id " + std::to_string(ids_[i]) + " is in the frame twice");
@@ -82,7 +81,7 @@ void VacfStatistic::add(const Frame& frame) {
   }
   if (common == 0) throw Error("the frame has no id in common with the first frame");
   if (settings_.owns(k)) {
-    record_frame(frame, &first_);  // the part record holds the origins
+    record_frame(frame);  // the part record holds the origins
   }
   window_.push_back(std::move(now));
   if (static_cast<std::int64_t>(window_.size()) > settings_.max_lag + 1) window_.pop_front();

@@ -94,12 +94,9 @@ class FrameSource {
   bool in_part() const { return in_part_; }
   // "INPUT: frame K" of the last frame, to put before a message about it.
   std::string where() const;
-  // The frames returned so far, by what they hold, each with the inputs' first frame (read for
-  // it when the selection or shard has it not): a statistic's part. A frame the inputs hold
+  // The frames returned so far, by what they hold: a statistic's part. A frame the inputs hold
   // twice (the same step, grains and positions: a glob over two formats of one run) is an error.
   const PartRecord& part() const { return part_; }
-  // The inputs' first frame, as the part record holds it with each frame (null before it is read).
-  const FrameWitness* anchor() const { return anchor_ ? &*anchor_ : nullptr; }
   // The last frame's input identity and index in that input (for part records of one's own:
   // blocks of the frames).
   const std::string& identity() const;
@@ -134,9 +131,9 @@ class FrameSource {
     FrameWitness witness;
     std::string where;
   };
-  std::unordered_multimap<std::int64_t, Met> met_;  // the frames read so far, by step
-  std::string boxed_;                               // how the last frame's box was made, when the user gave one
-  std::optional<FrameWitness> anchor_;              // the inputs' first frame, all parts of the run share
+  std::unordered_multimap<std::int64_t, Met> met_;                // the frames read so far, by step
+  std::unordered_multimap<std::int64_t, Met> met_without_steps_;  // by time and grains
+  std::string boxed_;  // how the last frame's box was made, when the user gave one
   bool said_box_ = false, said_repeat_ = false;
   bool in_part_ = true;
 };

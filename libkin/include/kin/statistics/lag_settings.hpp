@@ -35,7 +35,7 @@ class EvenSpacing {
   // Frame k (from 0) at its step and time (the tracker's: k dt when dt was given), and the time
   // the frame carries (NaN: none). Throws kin::Error for a frame off the spacing of the ones
   // before, and, when dt was given, for a gap in the frames' own times (an interval over 1.5
-  // times their mean: a snapshot missing from frames without steps).
+  // times their mean: a snapshot missing from frames without steps) while they increase.
   void add(std::int64_t k, std::int64_t step, double t, double own_time);
   double dt() const { return dt_; }
   // The run's steps, "FIRST:LAST": parts of one run (split by their origins) have the same.
@@ -54,6 +54,7 @@ class EvenSpacing {
   bool read_back_ = false;
   double first_time_ = 0.0, last_time_ = 0.0, dt_ = 0.0;
   double first_own_ = 0.0, last_own_ = 0.0;  // the frames' own times (dt given)
+  bool own_times_increase_ = true;
 };
 
 // The longest lag of a run of `frames` frames: the one asked for (0: half the frames, the

@@ -67,7 +67,6 @@ class MsdStatistic final : public Statistic {
   }
   Sums total(std::int64_t lag) const;
   int block_of(std::int64_t origin) const;
-  FrameWitness first_;                      // the run's first frame: its parts' anchor (PartRecord::add)
   double slope(int axis, int block) const;  // -1: every block
 
   MsdSettings settings_;

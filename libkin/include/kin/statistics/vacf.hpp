@@ -52,7 +52,6 @@ class VacfStatistic final : public Statistic {
   }
   int block_of(std::int64_t origin) const;
   VacfSettings settings_;
-  FrameWitness first_;  // the run's first frame: its parts' anchor (PartRecord::add)
   std::vector<std::int64_t> ids_;
   std::unordered_map<std::int64_t, std::size_t> index_;
   struct Held {
