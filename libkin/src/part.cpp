@@ -237,6 +237,23 @@ std::string PartRecord::overlap(const Run& a, const Run& b) {
 }
 
 void PartRecord::merge(const PartRecord& other) {
+  // A table's rows (kin-pairs's pairs read by kin-pdf) and the frames they were made of (kin-stats
+  // --pairs-pdf) are frames witnessed in two ways that never match: refused, not counted twice.
+  const auto kinds = [](const std::vector<Run>& runs) {
+    bool grains = false, tables = false;
+    for (const Run& r : runs) {
+      for (const auto& w : r.witnesses) (w.ids != 0 ? grains : tables) = true;
+    }
+    return std::pair{grains, tables};
+  };
+  const auto [my_grains, my_tables] = kinds(runs_);
+  const auto [their_grains, their_tables] = kinds(other.runs_);
+  if ((my_grains && their_tables) || (my_tables && their_grains)) {
+    throw Error(std::string("it holds ") + (their_tables ? "rows of a table" : "frames of grains") +
+                " and another part " + (their_tables ? "frames of grains" : "rows of a table") +
+                " (kin-pairs's pairs read by kin-pdf beside kin-stats --pairs-pdf of the frames, say): what they "
+                "hold cannot be compared, and might count twice; make the parts the same way");
+  }
   for (const Run& theirs : other.runs_) {
     for (const Run& mine : runs_) {
       const std::string why = overlap(theirs, mine);

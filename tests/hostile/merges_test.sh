@@ -95,6 +95,14 @@ pdf step0.xyz > all0.tsv && pdf --frames 1: step0.xyz > late0.tsv
 expect_status 1 "$TOOLS/kin-merge" all0.tsv late0.tsv
 expect_stderr_has "kin-merge: error: late0.tsv: it holds"
 
+# After review: kin-pairs's pairs read by kin-pdf and kin-stats --pairs-pdf of the same frames
+# hold the same pairs, witnessed as a table's rows and as frames: refused (they merged, the pairs
+# counted twice).
+"$TOOLS/kin-pairs" -q --cutoff 1.1 s.xyz | "$TOOLS/kin-pdf" -q -c dvx --bins 4 --range -1:1 > table_pairs.tsv
+"$TOOLS/kin-stats" -q s.xyz --pairs-pdf 'frame_pairs.tsv -c dvx --bins 4 --range -1:1 --cutoff 1.1'
+expect_status 1 "$TOOLS/kin-merge" table_pairs.tsv frame_pairs.tsv
+expect_stderr_has "frame_pairs.tsv: it holds frames of grains and another part rows of a table"
+
 # R6. A filter passes a frame the inputs hold twice on, said once (the statistic after it refuses
 # it): converting such a glob is how one finds and drops the copy.
 expect_status 0 "$TOOLS/kin-convert" 'glob/dump10769.txt' 'glob/dump10769.vtp' both.xyz

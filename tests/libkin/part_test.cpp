@@ -186,6 +186,17 @@ TEST(PartRecord, TablesOfOneGridWithOtherValuesAreOtherFrames) {
   EXPECT_TRUE(FrameWitness::of(table(1.0)).same_frame(FrameWitness::of(table(1.0))));
 }
 
+TEST(PartRecord, ATablesRowsAndFramesOfGrainsAreRefusedTogether) {
+  Frame rows = frame_of(0, 1);
+  rows.remove("id");
+  PartRecord table, grains;
+  table.add(rows);
+  grains.add(frame_of(0, 1));
+  EXPECT_FALSE(merges(table, grains));
+  EXPECT_FALSE(merges(grains, table));
+  EXPECT_TRUE(merges(table, PartRecord{}));
+}
+
 TEST(PartRecord, AMalformedRecordIsRefused) {
   for (const char* text : {"0:9", "0:9:1", "0:9:2 [0 t=0 n=1 ids=0000000000000001 r=]", "9:0:1 [9 t=0 n=1 ids=0 r=]",
                            "0:9:1 [3 t=0 n=1 ids=0000000000000001 r=1/2]", "0:0:0 [0 t=0 n=1 ids=0000000000000001 r=]",
