@@ -91,7 +91,8 @@ fuzz: build
 	@mkdir -p $(FUZZ_BUILD)/seeds/h5md && for s in fuzz/seeds/lammps_dump/* fuzz/seeds/extxyz/*; do \
 	  $(BUILD)/tools/kin-convert -q --frames 0 $$s $(FUZZ_BUILD)/seeds/h5md/$$(basename $$s).h5 || exit 1; done
 	@mkdir -p $(FUZZ_BUILD)/seeds/kin_stream && for s in fuzz/seeds/lammps_dump/* fuzz/seeds/extxyz/*; do \
-	  $(BUILD)/tools/kin-convert -q --frames 0:2 $$s $(FUZZ_BUILD)/seeds/kin_stream/$$(basename $$s).kinf || exit 1; done
+	  $(BUILD)/tools/kin-convert -q --frames 0:2 $$s $(FUZZ_BUILD)/seeds/kin_stream/$$(basename $$s).kinf 2>/dev/null || \
+	  $(BUILD)/tools/kin-convert -q --frames 0 $$s $(FUZZ_BUILD)/seeds/kin_stream/$$(basename $$s).kinf || exit 1; done
 	@mkdir -p $(FUZZ_BUILD)/seeds/checkpoint && $(FUZZ_BUILD)/fuzz/make_checkpoint_seed $(FUZZ_BUILD)/seeds/checkpoint/run.ckpt
 	@export KIN_H5MD_READER=$(abspath $(FUZZ_BUILD))/tools/kin-h5md-reader; \
 	for t in lammps_dump extxyz mercury vtk kin_stream h5md_reader h5md checkpoint; do \
