@@ -1,5 +1,6 @@
 #include "kin/box.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -78,7 +79,8 @@ std::array<int, 3> Box::wrap(Vec3& r) const {
     const double n = std::floor(s[axis]);
     if (n == 0.0) continue;
     for (int c = 0; c < 3; ++c) r[c] -= n * e[axis][c];
-    image[axis] = static_cast<int>(n);
+    // (A count past int's range, a grain 10^9 boxes away, is no image anyone uses: clamped, not UB.)
+    image[axis] = static_cast<int>(std::clamp(n, -2147483648.0, 2147483647.0));
   }
   return image;
 }

@@ -105,7 +105,10 @@ void NeighbourSearch::build(const Box& box, int dim, std::span<const double> x, 
   box_ = box;
   auto& cells = cells_;
   cells = {1, 1, 1};
-  for (int a = 0; a < dim; ++a) cells[a] = std::clamp(static_cast<int>(widths[a] / cutoff), 1, 1 << 20);
+  for (int a = 0; a < dim; ++a) {
+    const double fit = widths[a] / cutoff;  // (inf for a tiny cutoff, NaN never cast)
+    cells[a] = fit >= 1.0 ? static_cast<int>(std::min(fit, double{1 << 20})) : 1;
+  }
   // At most a few cells a particle: 300 grains in a box 10^5 wide made 2.5 x 10^9 cells of the
   // cutoff (4 GB of cell starts, and a 32-bit cell index past its range). Cells wider than the
   // cutoff find the same pairs; halving the finest axis keeps them near-cubic.
@@ -127,7 +130,8 @@ void NeighbourSearch::build(const Box& box, int dim, std::span<const double> x, 
     const auto wraps = box.wrap(p);  // the point is now wraps[a] edges back along each axis
     std::array<int, 3> c{0, 0, 0};
     for (int a = 0; a < dim; ++a) {
-      c[a] = std::clamp(static_cast<int>(std::floor((s[a] - wraps[a]) * cells[a])), 0, cells[a] - 1);
+      const double cell = std::floor((s[a] - wraps[a]) * cells[a]);
+      c[a] = cell >= 1.0 ? static_cast<int>(std::min(cell, static_cast<double>(cells[a] - 1))) : 0;
     }
     r_[i] = p;
     image_y_[i] = wraps[1];

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <tuple>
 
@@ -117,6 +118,26 @@ TEST(NeighboursWrap, PositionsOutsideTheCellCountTheirImages) {
 TEST(NeighboursWrap, CutoffAboveHalfTheBoxIsRefused) {
   const Frame f = test::random_grains(2, 10, 0.0, 1);
   EXPECT_THROW(find_pairs(f.box, 2, f.real("x"), f.real("y"), {}, 0.6 * f.box.length(1)), Error);
+}
+
+TEST(NeighboursWrap, ATinyCutoffAndAGrainFarOffFindTheirPairs) {
+  // (Cell counts and image counts past int's range, found by the kin-stream fuzzer: UB before.)
+  Frame f = test::random_grains(2, 10, 0.0, 1);
+  f.real("x")[0] = 1e25;
+  EXPECT_TRUE(find_pairs(f.box, 2, f.real("x"), f.real("y"), {}, 1e-300).empty());
+  // The far grain's pairs aside, the others' are the pairs of the frame without it.
+  const Frame near = test::random_grains(2, 10, 0.0, 1);
+  const auto others = [](const std::vector<NeighbourPair>& pairs) {
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    for (const auto& p : pairs) {
+      if (p.i != 0 && p.j != 0) out.emplace_back(std::min(p.i, p.j), std::max(p.i, p.j));
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const double cut = 0.3 * near.box.length(1);
+  EXPECT_EQ(others(find_pairs(f.box, 2, f.real("x"), f.real("y"), {}, cut)),
+            others(find_pairs(near.box, 2, near.real("x"), near.real("y"), {}, cut)));
 }
 
 }  // namespace
