@@ -21,6 +21,7 @@ kin_unit_test(libkin_tests
   libkin/axes_test.cpp
   libkin/block_average_test.cpp
   libkin/box_test.cpp
+  libkin/frame_check_test.cpp
   libkin/correlation_test.cpp
   libkin/frame_test.cpp
   libkin/moments_test.cpp

@@ -128,9 +128,9 @@ class KinStreamReader : public Reader {
     for (std::uint64_t have = sizeof head; have < need;) {
       const auto chunk = static_cast<std::size_t>(std::min<std::uint64_t>(need - have, std::uint64_t{1} << 26));
       record_.resize(static_cast<std::size_t>(have) + chunk);
-      const std::size_t got = fill(record_.data() + have, chunk);
-      if (got < chunk) throw Error(where() + " is cut short: the stream ends inside its record");
-      have += got;
+      const std::size_t arrived = fill(record_.data() + have, chunk);
+      if (arrived < chunk) throw Error(where() + " is cut short: the stream ends inside its record");
+      have += arrived;
     }
     std::uint32_t stored;
     std::memcpy(&stored, record_.data() + kin_stream::kRecordHead + length, 4);

@@ -1,6 +1,7 @@
 #include "kin/frame_check.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -116,18 +117,18 @@ std::size_t place_in_box(Frame& frame, bool strict) {
   const bool with_vx = frame.has("vx") && frame.column("vx").type() == ColumnType::Real;
   const auto vx = with_vx ? frame.real("vx") : std::span<double>();
   const Box& box = frame.box;
-  const auto edges = box.edges();
   const Vec3 depth = box.face_distances(frame.dim);
   // The image across y of a tilted box moves at a rate nobody has said yet: its grains' vx wait.
-  const bool y_waits = !box.sheared && box.xy != 0.0 && with_vx;
+  Box wrapping = box;
+  if (!box.sheared && box.xy != 0.0 && with_vx) wrapping.periodic[1] = false;
   std::size_t moved = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const Vec3 r0{x[k], y[k], frame.dim == 3 ? z[k] : box.lo[2] + 0.5 * box.length(2)};
-    const Vec3 s = box.to_fractional(r0);
-    Vec3 r = r0;
-    bool shifted = false;
+    Vec3 r{x[k], y[k], frame.dim == 3 ? z[k] : box.lo[2] + 0.5 * box.length(2)};
+    const Vec3 s = box.to_fractional(r);
+    bool outside_any = false;
     for (int a = 0; a < frame.dim; ++a) {
       if (s[a] >= 0.0 && s[a] < 1.0) continue;
+      outside_any = true;
       const double outside = (s[a] < 0.0 ? -s[a] : s[a] - 1.0) * depth[a];
       // A grain overlapping a wall sits past the file's box by up to its radius; where the radius
       // is not given, a file's own box may still be the walls' (a grain's centre 5% of the box
@@ -135,7 +136,7 @@ std::size_t place_in_box(Frame& frame, bool strict) {
       const bool has_radius = with_radius && std::isfinite(radius[k]);
       const double tolerance = (has_radius ? radius[k] : strict ? 0.0 : 0.05 * depth[a]) + 1e-9 * depth[a];
       if ((strict || !box.periodic[a]) && outside > tolerance) {
-        throw Error(grain_name(frame, k) + " is at " + kAxes[a] + " = " + format_number(r0[a]) + ", outside the " +
+        throw Error(grain_name(frame, k) + " is at " + kAxes[a] + " = " + format_number(r[a]) + ", outside the " +
                     (strict ? "box given" : "box") + " (" + kAxes[a] + " from " + format_number(box.lo[a]) + " to " +
                     format_number(box.hi(a)) + (box.periodic[a] ? "" : ", not periodic") + ") by " +
                     format_number(outside) +
@@ -143,13 +144,11 @@ std::size_t place_in_box(Frame& frame, bool strict) {
                      : strict   ? ""
                                 : ", more than 5% of the box"));
       }
-      if (!box.periodic[a] || (a == 1 && y_waits)) continue;
-      const double images = std::floor(s[a]);
-      for (int c = 0; c < 3; ++c) r[c] -= images * edges[a][c];
-      if (a == 1 && with_vx && box.sheared) vx[k] += box.image_vx(-static_cast<int>(images));
-      shifted = true;
     }
-    if (!shifted) continue;
+    if (!outside_any) continue;
+    const auto image = wrapping.wrap(r);
+    if (image == std::array<int, 3>{0, 0, 0}) continue;
+    if (with_vx && box.sheared) vx[k] += box.image_vx(-image[1]);
     x[k] = r[0], y[k] = r[1];
     if (frame.dim == 3) z[k] = r[2];
     ++moved;

@@ -285,12 +285,6 @@ class RecordText {
     skip_spaces();
     return at_ == text_.size();
   }
-  bool take_word(std::string_view word) {
-    skip_spaces();
-    if (text_.compare(at_, word.size(), word) != 0) return false;
-    at_ += word.size();
-    return true;
-  }
   bool take(char c) {
     skip_spaces();
     if (at_ < text_.size() && text_[at_] == c) {

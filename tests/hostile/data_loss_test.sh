@@ -6,16 +6,6 @@
 TOOLS=$1
 source "$(dirname "$0")/lib.sh"
 
-# same_files A B: the files named hold the same bytes as their saved copies under saved/.
-save() { mkdir -p saved && cp -p "$@" saved/; }
-unchanged() {
-  local f
-  for f in "$@"; do
-    cmp -s "$f" "saved/$(basename "$f")" || { fail "$f was changed or removed"; return; }
-  done
-  pass
-}
-
 # 1. A failed VTK write leaves every file as it was.
 "$TOOLS/kin-convert" -q s.xyz --frames 0 keep.vtp
 save keep.vtp keep_boundingBox.vt?

@@ -20,3 +20,13 @@ expect_one_line() {
 expect_no_stdout() {
   if [ ! -s "$work/out" ]; then pass; else fail "stdout not empty: $(head -c 200 "$work/out")"; fi
 }
+# save FILE...: copies of the files under saved/; unchanged FILE...: they hold the same bytes as
+# their saved copies (a failed run changed nothing).
+save() { mkdir -p saved && cp -p "$@" saved/; }
+unchanged() {
+  local f
+  for f in "$@"; do
+    cmp -s "$f" "saved/$(basename "$f")" || { fail "$f was changed or removed"; return; }
+  done
+  pass
+}

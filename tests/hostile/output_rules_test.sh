@@ -7,14 +7,6 @@ TOOLS=$(cd "$1" && pwd)  # lib.sh works in a folder of its own
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/lib.sh"
 
-save() { mkdir -p saved && cp -p "$@" saved/; }
-unchanged() {
-  local f
-  for f in "$@"; do
-    cmp -s "$f" "saved/$(basename "$f")" || { fail "$f was changed or removed"; return; }
-  done
-  pass
-}
 no_temporaries() {
   [ -z "$(find . -name '.*.tmp*')" ] && pass || fail "temporaries left: $(find . -name '.*.tmp*')"
 }

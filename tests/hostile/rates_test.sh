@@ -14,21 +14,12 @@ grep -q 'shear_rate=0.1 ' s.xyz && pass || fail "the test's input is not sheared
 expect_status 0 "$TOOLS/kin-nonaffine" --gdot 0.05 s.xyz -o slow.kinf
 expect_stderr_has "shear rate: --gdot 0.05, the flow subtracted; the images keep the frames' Lees-Edwards rate (0.1)"
 "$TOOLS/kin-gradient" -q slow.kinf | "$TOOLS/kin-convert" -q --to extxyz - slow_gradients.xyz
-columns() { /usr/bin/python3 - "$1" <<'PY'
-import re, sys
-lines = open(sys.argv[1]).read().split("\n")
-k = 0
-while k < len(lines) and lines[k]:
-    n = int(lines[k])
-    names = re.search(r"Properties=(\S+)", lines[k + 1]).group(1).split(":")
-    at, cols = 0, {}
-    for j in range(0, len(names), 3):
-        cols[names[j]] = at
-        at += int(names[j + 2])
-    for row in lines[k + 2:k + 2 + n]:
-        f = row.split()
-        print(f[cols["eps_s"]], f[cols["w"]], f[cols["eps_v"]])
-    k += 2 + n
+columns() { PYTHONPATH=$here /usr/bin/python3 - "$1" <<'PY'
+import sys
+from xyz_frames import frames
+for f in frames(sys.argv[1]):
+    for row in f["rows"]:
+        print(row[f["cols"]["eps_s"]], row[f["cols"]["w"]], row[f["cols"]["eps_v"]])
 PY
 }
 columns run.xyz > run.cols

@@ -57,23 +57,15 @@ done
 
 # S2. The default cutoff is 2 d of each reference frame (it was the first frame the tool read,
 # which for a shard is not the run's): grains that grow 10% a frame, shards equal the run.
-/usr/bin/python3 - run.xyz growing.xyz <<'PY'
+PYTHONPATH=$here /usr/bin/python3 - run.xyz growing.xyz <<'PY'
 import re, sys
-lines, out, k, j = open(sys.argv[1]).read().split("\n"), [], 0, 0
-while k < len(lines) and lines[k]:
-    n = int(lines[k])
-    names = re.search(r"Properties=(\S+)", lines[k + 1]).group(1).split(":")
-    at, cols = 0, {}
-    for c in range(0, len(names), 3):
-        cols[names[c]] = at
-        at += int(names[c + 2])
-    out += [lines[k], re.sub(r" mean_diameter=\S+", "", lines[k + 1])]
-    for row in lines[k + 2:k + 2 + n]:
-        f = row.split()
-        f[cols["radius"]] = repr(float(f[cols["radius"]]) * (1 + 0.1 * j))
-        out.append(" ".join(f))
-    k, j = k + 2 + n, j + 1
-open(sys.argv[2], "w").write("\n".join(out) + "\n")
+from xyz_frames import frames, write
+run = frames(sys.argv[1])
+for j, f in enumerate(run):
+    f["comment"] = re.sub(r" mean_diameter=\S+", "", f["comment"])
+    for row in f["rows"]:
+        row[f["cols"]["radius"]] = repr(float(row[f["cols"]["radius"]]) * (1 + 0.1 * j))
+write(sys.argv[2], run)
 PY
 "$TOOLS/kin-strain" -q --lag 2 growing.xyz -o whole.xyz
 "$TOOLS/kin-strain" -q --lag 2 --shard 1/2 --shard-by block growing.xyz -o part1.xyz
@@ -165,24 +157,12 @@ expect_stderr_has "the frames' times are not used: they are spaced by the time b
 grep -qx '# dt=0.5' "$work/out" && pass || fail "--dt did not win: $(grep '^# dt=' "$work/out")"
 
 # 7. kin-vacf counts the pairs a NaN leaves out (it dropped them silently).
-/usr/bin/python3 - run.xyz nanv.xyz <<'PY'
-import re, sys
-lines, out, k = open(sys.argv[1]).read().split("\n"), [], 0
-while k < len(lines) and lines[k]:
-    n = int(lines[k])
-    names = re.search(r"Properties=(\S+)", lines[k + 1]).group(1).split(":")
-    at, cols = 0, {}
-    for j in range(0, len(names), 3):
-        cols[names[j]] = at
-        at += int(names[j + 2])
-    out += lines[k:k + 2]
-    for i, row in enumerate(lines[k + 2:k + 2 + n]):
-        f = row.split()
-        if i == 5 and k == 0:
-            f[cols["velo"]] = "nan"  # grain 6's vx in the first frame
-        out.append(" ".join(f))
-    k += 2 + n
-open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PYTHONPATH=$here /usr/bin/python3 - run.xyz nanv.xyz <<'PY'
+import sys
+from xyz_frames import frames, write
+run = frames(sys.argv[1])
+run[0]["rows"][5][run[0]["cols"]["velo"]] = "nan"  # grain 6's vx in the first frame
+write(sys.argv[2], run)
 PY
 expect_status 0 "$TOOLS/kin-vacf" --max-lag 3 -c vx,vy nanv.xyz
 grep -qx '# vx.nan=4' "$work/out" && grep -qx '# vy.nan=0' "$work/out" && pass ||

@@ -45,8 +45,9 @@ class DimensionCheck {
 //   tilted but has no shear rate (a LAMMPS dump of a sheared run before --gdot) the image's
 //   velocity is unknown: where the frame has velocities such grains stay where they are until the
 //   rate is set, when kin::resolve_shear_rate places them.
-// - along a non-periodic axis a grain may lie outside by its radius (a grain pressed into a wall)
-//   and round-off; further out the frame is refused, naming the grain.
+// - along a non-periodic axis a grain may lie outside by its radius (a grain pressed into a wall;
+//   without a radius, by 5% of the box: a file's box may be its walls') and round-off; further
+//   out the frame is refused, naming the grain.
 // With `strict` (a box the user gave, which the file's positions must fit), every axis is a
 // non-periodic one for the test, and the grains within the tolerance are then wrapped.
 // Returns how many grains were moved.
